@@ -1,0 +1,31 @@
+"""Spring, damper and gas-spring element laws (one element per module).
+
+Convention for every law: ``F`` is the force the element exerts along its own length,
+positive when it pushes the two end points apart, and F = −dU/dL where a potential U exists.
+A tendon force F maps to joint space as qfrc += J_tendonᵀ F.
+"""
+from . import bottoming_spring, damper, gas_spring, legacy_bottoming, linear_spring
+from .bottoming_spring import (bottoming_spring_energy, bottoming_spring_force,
+                               bottoming_spring_stiffness, bottoming_zone)
+from .damper import damper_force
+from .gas_spring import gas_spring_energy, gas_spring_force, gas_spring_stiffness, gas_zone
+from .legacy_bottoming import legacy_bottoming_energy, legacy_bottoming_force, legacy_zone
+from .linear_spring import linear_spring_energy, linear_spring_force
+
+LAWS = {
+    "linear_spring": linear_spring,
+    "bottoming_spring": bottoming_spring,
+    "legacy_bottoming": legacy_bottoming,
+    "damper": damper,
+    "gas_spring": gas_spring,
+}
+LAW_BY_ID = {mod.LAW_ID: mod for mod in LAWS.values()}
+NPARAM_MAX = max(len(mod.PARAMS) for mod in LAWS.values())
+
+__all__ = [
+    "LAWS", "LAW_BY_ID", "NPARAM_MAX",
+    "linear_spring_force", "linear_spring_energy", "bottoming_spring_force",
+    "bottoming_spring_energy", "bottoming_spring_stiffness", "bottoming_zone",
+    "legacy_bottoming_force", "legacy_bottoming_energy", "legacy_zone", "damper_force",
+    "gas_spring_force", "gas_spring_energy", "gas_spring_stiffness", "gas_zone",
+]

@@ -1,0 +1,83 @@
+"""Shared helpers of the element laws: smoothstep polynomials and the vectoriser.
+
+Every law is a scalar ``numba.njit`` kernel.  The same kernel is called by the native
+``mjcb_passive`` callback (``sms_mj.native``) and, through :func:`vectorise`, by the public
+NumPy API and the tests, so each force law exists exactly once.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True, inline="always")
+def smoothstep(x):
+    """S(x) = 3x² − 2x³ on [0, 1]: S(0)=0, S(1)=1, S'(0)=S'(1)=0 (dimensionless)."""
+    return x * x * (3.0 - 2.0 * x)
+
+
+@njit(cache=True, inline="always")
+def smoothstep_int1(x):
+    """∫₀ˣ S = x³ − x⁴/2 (so the value at 1 is 1/2)."""
+    return x * x * x * (1.0 - 0.5 * x)
+
+
+@njit(cache=True, inline="always")
+def smoothstep_int2(x):
+    """∫₀ˣ∫₀ˢ S = x⁴/4 − x⁵/10 (value at 1 is 3/20)."""
+    x4 = x * x * x * x
+    return x4 * (0.25 - 0.1 * x)
+
+
+def vectorise(kernel, n_state, params):
+    """Broadcast a scalar kernel ``kernel(*state, *params)`` over NumPy arrays.
+
+    ``state`` are the first ``n_state`` positional arguments (length in m, rate in m/s);
+    the parameters follow.  Returns a float64 array of the broadcast shape (a Python float
+    for all-scalar input).
+    """
+    loop = _make_loop(kernel, n_state + len(params))
+
+    def wrapped(*args):
+        arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
+        shape = arrays[0].shape
+        flat = [np.ascontiguousarray(a).ravel() for a in arrays]
+        out = np.empty(flat[0].size)
+        loop(out, *flat)
+        out = out.reshape(shape)
+        return float(out) if out.ndim == 0 else out
+
+    return wrapped
+
+
+_LOOPS = {}
+
+
+def _make_loop(kernel, nargs):
+    key = (kernel, nargs)
+    if key in _LOOPS:
+        return _LOOPS[key]
+    names = ", ".join(f"a{i}" for i in range(nargs))
+    items = ", ".join(f"a{i}[i]" for i in range(nargs))
+    src = (
+        f"def loop(out, {names}):\n"
+        f"    for i in range(out.size):\n"
+        f"        out[i] = kernel({items})\n"
+    )
+    ns = {"kernel": kernel}
+    exec(src, ns)  # noqa: S102 - generated loop over a fixed argument count
+    loop = njit(ns["loop"])
+    _LOOPS[key] = loop
+    return loop
+
+
+def require(cond, name, value, accepted):
+    """Raise ``ValueError`` naming the parameter, its value and the accepted range."""
+    if not cond:
+        raise ValueError(f"{name}={value!r} is out of range: accepted {accepted}")
+
+
+def require_finite(**kw):
+    for name, value in kw.items():
+        if not np.isfinite(value):
+            raise ValueError(f"{name}={value!r} must be a finite number")

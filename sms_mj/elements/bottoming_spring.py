@@ -1,0 +1,172 @@
+"""Coil spring with cubic bottoming transitions at both ends (thesis eq. 2.37–2.43).
+
+Stiffness (tangent, dF/dL in magnitude), with the transition lengths of eq. 2.40 and 2.42::
+
+    L_Rmin = L_min + δ_min (L0 − L_min)        L_Rmax = L_max − δ_max (L_max − L0)
+    k(L) = k_min                                   L ≤ L_min
+         = k_min + (k0 − k_min) S(ξ)               L_min < L < L_Rmin,  ξ = (L − L_min)/(L_Rmin − L_min)
+         = k0                                      L_Rmin ≤ L ≤ L_Rmax
+         = k0 + (k_max − k0) S(η)                  L_Rmax < L < L_max,  η = (L − L_Rmax)/(L_max − L_Rmax)
+         = k_max                                   L ≥ L_max
+    S(x) = 3x² − 2x³
+
+S is the cubic of eq. 2.37 with the boundary conditions of eq. 2.39 (the coefficients of
+eq. 2.41 expand to exactly this).  ``k_min`` is the *bottomed* stiffness at the short end (the
+thesis' name; it is larger than k0).
+
+Force and energy (F > 0 pushes the ends apart, F = −dU/dL)::
+
+    F(L) = −∫_{L0}^{L} k(s) ds,      U(L) = −∫_{L0}^{L} F(s) ds
+
+Departure from the thesis: eq. 2.36 multiplies the *current* stiffness by the elongation
+(F = −k(L)(L − L0), a secant law).  That force is not the derivative of any potential once k
+varies with L, and its slope is not k.  Here k is the tangent stiffness and F is its integral,
+so the force is C¹, the energy is exact and "stiffness" means the slope of the curve.
+
+Units: lengths in m, stiffnesses in N/m, F in N, U in J.
+"""
+from __future__ import annotations
+
+from numba import njit
+
+from ._common import require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise
+
+LAW_ID = 2
+PARAMS = ("k0", "L0", "L_min", "L_max", "delta_min", "delta_max", "k_min", "k_max")
+
+
+@njit(cache=True)
+def _tension(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
+    """K(L) = ∫_{L0}^{L} k(s) ds, N (positive in tension)."""
+    lrmin = Lmin + dmin * (L0 - Lmin)
+    lrmax = Lmax - dmax * (Lmax - L0)
+    wl = lrmin - Lmin
+    wu = Lmax - lrmax
+    if L >= lrmax:
+        if L >= Lmax:
+            return k0 * (Lmax - L0) + (kmax - k0) * wu * 0.5 + kmax * (L - Lmax)
+        eta = (L - lrmax) / wu
+        return k0 * (L - L0) + (kmax - k0) * wu * smoothstep_int1(eta)
+    if L <= lrmin:
+        if L <= Lmin:
+            return k0 * (Lmin - L0) - (kmin - k0) * wl * 0.5 + kmin * (L - Lmin)
+        xi = (L - Lmin) / wl
+        return k0 * (L - L0) - (kmin - k0) * wl * (0.5 - xi + smoothstep_int1(xi))
+    return k0 * (L - L0)
+
+
+@njit(cache=True)
+def force_kernel(L, Ldot, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
+    return -_tension(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax)
+
+
+@njit(cache=True)
+def stiffness_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
+    lrmin = Lmin + dmin * (L0 - Lmin)
+    lrmax = Lmax - dmax * (Lmax - L0)
+    if L <= Lmin:
+        return kmin
+    if L < lrmin:
+        return kmin + (k0 - kmin) * smoothstep((L - Lmin) / (lrmin - Lmin))
+    if L >= Lmax:
+        return kmax
+    if L > lrmax:
+        return k0 + (kmax - k0) * smoothstep((L - lrmax) / (Lmax - lrmax))
+    return k0
+
+
+@njit(cache=True)
+def energy_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
+    lrmin = Lmin + dmin * (L0 - Lmin)
+    lrmax = Lmax - dmax * (Lmax - L0)
+    wl = lrmin - Lmin
+    wu = Lmax - lrmax
+    if L >= lrmax:
+        if L >= Lmax:
+            d = Lmax - L0
+            umax = 0.5 * k0 * d * d + (kmax - k0) * wu * wu * 0.15
+            kt = _tension(Lmax, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax)
+            e = L - Lmax
+            return umax + kt * e + 0.5 * kmax * e * e
+        eta = (L - lrmax) / wu
+        d = L - L0
+        return 0.5 * k0 * d * d + (kmax - k0) * wu * wu * smoothstep_int2(eta)
+    if L <= lrmin:
+        if L <= Lmin:
+            d = Lmin - L0
+            umin = 0.5 * k0 * d * d + (kmin - k0) * wl * wl * 0.15
+            kt = _tension(Lmin, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax)
+            e = L - Lmin
+            return umin + kt * e + 0.5 * kmin * e * e
+        xi = (L - Lmin) / wl
+        d = L - L0
+        tail = 0.15 - 0.5 * xi + 0.5 * xi * xi - smoothstep_int2(xi)
+        return 0.5 * k0 * d * d + (kmin - k0) * wl * wl * tail
+    d = L - L0
+    return 0.5 * k0 * d * d
+
+
+@njit(cache=True)
+def zone_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
+    """0 linear, 1 transition zone, 2 hard zone (bottomed); sign: − short end, + long end."""
+    lrmin = Lmin + dmin * (L0 - Lmin)
+    lrmax = Lmax - dmax * (Lmax - L0)
+    if L <= Lmin:
+        return -2.0
+    if L < lrmin:
+        return -1.0
+    if L >= Lmax:
+        return 2.0
+    if L > lrmax:
+        return 1.0
+    return 0.0
+
+
+_force = vectorise(force_kernel, 2, PARAMS)
+_energy = vectorise(energy_kernel, 1, PARAMS)
+_stiff = vectorise(stiffness_kernel, 1, PARAMS)
+_zone = vectorise(zone_kernel, 1, PARAMS)
+
+
+def validate(k0, L0, L_min, L_max, delta_min, delta_max, k_min, k_max):
+    require_finite(k0=k0, L0=L0, L_min=L_min, L_max=L_max, delta_min=delta_min,
+                   delta_max=delta_max, k_min=k_min, k_max=k_max)
+    require(k0 > 0, "k0", k0, "k0 > 0 N/m")
+    require(k_min > 0, "k_min", k_min, "k_min > 0 N/m")
+    require(k_max > 0, "k_max", k_max, "k_max > 0 N/m")
+    require(L_min > 0, "L_min", L_min, "L_min > 0 m")
+    require(L_min < L_max, "L_min", L_min, f"L_min < L_max = {L_max}")
+    require(L_min < L0 < L_max, "L0", L0, f"L_min < L0 < L_max, i.e. ({L_min}, {L_max}) m")
+    require(0 < delta_min < 1, "delta_min", delta_min, "0 < delta_min < 1")
+    require(0 < delta_max < 1, "delta_max", delta_max, "0 < delta_max < 1")
+
+
+def _kw(p):
+    return tuple(p[n] for n in PARAMS)
+
+
+def bottoming_spring_force(length, **params):
+    """Force, N (positive pushes the ends apart), for ``length`` in m of any shape.
+
+    Keyword parameters: k0, L0, L_min, L_max, delta_min, delta_max, k_min, k_max (SI).
+    """
+    return _force(length, 0.0, *_kw(params))
+
+
+def bottoming_spring_energy(length, **params):
+    """Strain energy, J, for ``length`` in m of any shape."""
+    return _energy(length, *_kw(params))
+
+
+def bottoming_spring_stiffness(length, **params):
+    """Tangent stiffness k(L) = −dF/dL, N/m."""
+    return _stiff(length, *_kw(params))
+
+
+def bottoming_zone(length, **params):
+    """Zone code: 0 linear, ±1 transition, ±2 hard (− short end, + long end)."""
+    return _zone(length, *_kw(params))
+
+
+def max_stiffness(k0, L0, L_min, L_max, delta_min, delta_max, k_min, k_max):
+    return max(k0, k_min, k_max)

@@ -1,0 +1,308 @@
+"""Gas spring with top-of-stroke transition, extension stop and optional series coil
+(thesis eq. 2.64–2.88).
+
+Geometry (eq. 2.64–2.67): gas-cylinder length L_g, remaining stroke L_s = L_g − L_pr − L_br,
+full stroke s (the thesis' L0).  The piston rests on its top stop at L_s = s.
+
+Gas force (isentropic, eq. 2.70–2.76; p0 acts on the piston area A0, ambient pressure
+neglected as in the thesis; F > 0 pushes the ends apart)::
+
+    F_iso(L_s) = p0 A0 (s / L_s)^γ
+
+Top-of-stroke transition (eq. 2.78–2.84) on L₋ = s(1 − δ) < L_s < L₊ = s(1 + δ): the cubic
+Hermite polynomial with F(L₋) = F_iso(L₋), F'(L₋) = −γ F_iso(L₋)/L₋, F(L₊) = 0, F'(L₊) = 0.
+Written in Hermite form, t = (L_s − L₋)/(L₊ − L₋), w = L₊ − L₋::
+
+    F_gas = F₋ (2t³ − 3t² + 1) + w F'₋ (t³ − 2t² + t)
+
+(eq. 2.83 is the same cubic in power form.)  F_gas = 0 for L_s ≥ L₊.  The cubic is monotonic
+(so the gas force never decreases under compression) iff 2γδ/(1 − δ) ≤ 3; that is checked.
+
+Extension stop (eq. 2.85, with the typo repaired: the stop stiffness rises from 0 at the
+full length L_gmax = L_pr + L_br + s to k_stop at L_gmax(1 + δ_stop), smoothstep in between,
+and the stop force is the integral of that stiffness, not k·ΔL with ΔL from the spring's free
+length)::
+
+    F_stop = −k_stop b [ζ³ − ζ⁴/2]            0 < ζ = (L_g − L_gmax)/b < 1,  b = δ_stop L_gmax
+    F_stop = −k_stop (L_g − L_gmax − b/2)      ζ ≥ 1
+
+Gas-cylinder force F_g(L_g) = F_gas + F_stop (eq. 2.88 adds the two in parallel).
+
+Optional linear coil in series (stiffness k_series, free length L_series; k_series = 0 means
+none): the element length is L = L_g + L_c and the force is the same in both parts,
+L_c = L_series − F/k_series.  F solves F = F_g(L − L_series + F/k_series); F_g is
+non-increasing, so the root is unique and is found by safeguarded Newton iteration.
+
+Energy: U = U_g(L_g) + F²/(2 k_series), U_g(L_g) = ∫_{L_g}^{L_gmax} F_g, zero at the top of the
+stroke.  F = −dU/dL everywhere.
+
+Units: p0 in Pa, A0 in m², lengths in m, k in N/m, F in N, U in J.  A remaining stroke
+L_s ≤ 0 (zero gas volume) returns NaN, which the simulator reports as a failure.
+"""
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from ._common import require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise
+
+LAW_ID = 5
+PARAMS = ("p0", "A0", "stroke", "L_pr", "L_br", "gamma", "delta", "k_stop", "delta_stop",
+          "k_series", "L_series")
+
+
+@njit(cache=True)
+def _gas(Ls, p0, A0, s, gamma, delta):
+    """(F_gas, dF_gas/dL_s) of the gas alone, N and N/m."""
+    lm = s * (1.0 - delta)
+    if Ls <= lm:
+        if Ls <= 0.0:
+            return math.nan, math.nan
+        f = p0 * A0 * (s / Ls) ** gamma
+        return f, -gamma * f / Ls
+    lp = s * (1.0 + delta)
+    if Ls >= lp:
+        return 0.0, 0.0
+    f1 = p0 * A0 * (s / lm) ** gamma
+    m1 = -gamma * f1 / lm
+    w = lp - lm
+    t = (Ls - lm) / w
+    h00 = (2.0 * t - 3.0) * t * t + 1.0
+    h10 = ((t - 2.0) * t + 1.0) * t
+    dh00 = 6.0 * t * t - 6.0 * t
+    dh10 = (3.0 * t - 4.0) * t + 1.0
+    return f1 * h00 + w * m1 * h10, (f1 * dh00 + w * m1 * dh10) / w
+
+
+@njit(cache=True)
+def _gas_work(Ls, p0, A0, s, gamma, delta):
+    """A(L_s) = ∫_{L₋}^{L_s} F_gas, J."""
+    lm = s * (1.0 - delta)
+    lp = s * (1.0 + delta)
+    if Ls <= lm:
+        if Ls <= 0.0:
+            return math.nan
+        c = p0 * A0 * s ** gamma / (1.0 - gamma)
+        return c * (Ls ** (1.0 - gamma) - lm ** (1.0 - gamma))
+    f1 = p0 * A0 * (s / lm) ** gamma
+    m1 = -gamma * f1 / lm
+    w = lp - lm
+    t = min((Ls - lm) / w, 1.0)
+    H00 = t ** 4 / 2.0 - t ** 3 + t
+    H10 = t ** 4 / 4.0 - 2.0 * t ** 3 / 3.0 + t * t / 2.0
+    return w * (f1 * H00 + w * m1 * H10)
+
+
+@njit(cache=True)
+def _stop(Lg, Lgmax, k_stop, delta_stop):
+    """(F_stop, dF_stop/dL_g) of the extension stop."""
+    if Lg <= Lgmax:
+        return 0.0, 0.0
+    b = delta_stop * Lgmax
+    z = (Lg - Lgmax) / b
+    if z >= 1.0:
+        return -k_stop * (Lg - Lgmax - 0.5 * b), -k_stop
+    return -k_stop * b * smoothstep_int1(z), -k_stop * smoothstep(z)
+
+
+@njit(cache=True)
+def _stop_energy(Lg, Lgmax, k_stop, delta_stop):
+    if Lg <= Lgmax:
+        return 0.0
+    b = delta_stop * Lgmax
+    z = (Lg - Lgmax) / b
+    if z >= 1.0:
+        e = Lg - Lgmax - b
+        return k_stop * (b * b * 0.15 + 0.5 * b * e + 0.5 * e * e)
+    return k_stop * b * b * smoothstep_int2(z)
+
+
+@njit(cache=True)
+def cylinder_force(Lg, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop):
+    """(F_g, dF_g/dL_g) of the gas cylinder without series coil."""
+    fg, dfg = _gas(Lg - Lpr - Lbr, p0, A0, s, gamma, delta)
+    fs, dfs = _stop(Lg, Lpr + Lbr + s, k_stop, delta_stop)
+    return fg + fs, dfg + dfs
+
+
+@njit(cache=True)
+def _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser):
+    """Solve the series coil: returns (F, L_g)."""
+    base = L - L_ser
+    lg_min = Lpr + Lbr  # zero gas volume
+    fr, _ = cylinder_force(base, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop)
+    if base > lg_min and fr == 0.0:
+        return 0.0, base
+    if base > lg_min and fr > 0.0:
+        lo, hi = 0.0, fr
+    elif base > lg_min:
+        lo, hi = fr, 0.0
+    else:
+        lo = k_ser * (lg_min - base)
+        hi = max(2.0 * lo, 1.0)
+        for _ in range(200):
+            fh, _d = cylinder_force(base + hi / k_ser, p0, A0, s, Lpr, Lbr, gamma, delta,
+                                    k_stop, delta_stop)
+            if hi - fh >= 0.0:
+                break
+            lo = hi
+            hi *= 2.0
+    f = 0.5 * (lo + hi)
+    for _ in range(100):
+        fg, dfg = cylinder_force(base + f / k_ser, p0, A0, s, Lpr, Lbr, gamma, delta,
+                                 k_stop, delta_stop)
+        g = f - fg
+        if g > 0.0:
+            hi = f
+        else:
+            lo = f
+        dg = 1.0 - dfg / k_ser
+        fn = f - g / dg
+        if not (lo < fn < hi) or fn != fn:
+            fn = 0.5 * (lo + hi)
+        if abs(fn - f) <= 1e-13 * max(abs(fn), 1.0) or hi - lo <= 1e-13 * max(abs(hi), 1.0):
+            f = fn
+            break
+        f = fn
+    return f, base + f / k_ser
+
+
+@njit(cache=True)
+def force_kernel(L, Ldot, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser):
+    if k_ser > 0.0:
+        f, _lg = _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop,
+                               k_ser, L_ser)
+        return f
+    f, _d = cylinder_force(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop)
+    return f
+
+
+@njit(cache=True)
+def energy_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser):
+    if k_ser > 0.0:
+        f, lg = _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop,
+                              k_ser, L_ser)
+        extra = 0.5 * f * f / k_ser
+    else:
+        lg = L
+        extra = 0.0
+    ls = lg - Lpr - Lbr
+    ug = _gas_work(s, p0, A0, s, gamma, delta) - _gas_work(ls, p0, A0, s, gamma, delta)
+    return ug + _stop_energy(lg, Lpr + Lbr + s, k_stop, delta_stop) + extra
+
+
+@njit(cache=True)
+def stiffness_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser):
+    """Tangent stiffness −dF/dL, N/m."""
+    if k_ser > 0.0:
+        f, lg = _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop,
+                              k_ser, L_ser)
+    else:
+        lg = L
+    _f, d = cylinder_force(lg, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop)
+    kg = -d
+    if k_ser > 0.0:
+        return kg * k_ser / (kg + k_ser) if kg + k_ser > 0 else 0.0
+    return kg
+
+
+@njit(cache=True)
+def zone_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser):
+    """0 gas, 1 top transition, 2 on the extension stop; −2 below 10 % of the stroke."""
+    if k_ser > 0.0:
+        _f, lg = _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop,
+                               k_ser, L_ser)
+    else:
+        lg = L
+    ls = lg - Lpr - Lbr
+    if ls > s:
+        return 2.0
+    if ls > s * (1.0 - delta):
+        return 1.0
+    if ls < 0.1 * s:
+        return -2.0
+    return 0.0
+
+
+_force = vectorise(force_kernel, 2, PARAMS)
+_energy = vectorise(energy_kernel, 1, PARAMS)
+_stiff = vectorise(stiffness_kernel, 1, PARAMS)
+_zone = vectorise(zone_kernel, 1, PARAMS)
+
+DEFAULTS = {"L_pr": 0.0, "L_br": 0.0, "k_series": 0.0, "L_series": 0.0}
+
+
+def _full(params):
+    p = dict(DEFAULTS)
+    p.update(params)
+    if "delta_stop" not in p:
+        p["delta_stop"] = p.get("delta")
+    unknown = set(p) - set(PARAMS)
+    if unknown:
+        raise ValueError(f"unknown gas-spring parameter(s) {sorted(unknown)}: accepted {PARAMS}")
+    return p
+
+
+def params_tuple(**params):
+    p = _full(params)
+    return tuple(float(p[n]) for n in PARAMS)
+
+
+def validate(p0, A0, stroke, L_pr, L_br, gamma, delta, k_stop, delta_stop, k_series, L_series):
+    require_finite(p0=p0, A0=A0, stroke=stroke, L_pr=L_pr, L_br=L_br, gamma=gamma, delta=delta,
+                   k_stop=k_stop, delta_stop=delta_stop, k_series=k_series, L_series=L_series)
+    require(p0 > 0, "p0", p0, "p0 > 0 Pa")
+    require(A0 > 0, "A0", A0, "A0 > 0 m²")
+    require(stroke > 0, "stroke", stroke, "stroke > 0 m")
+    require(L_pr >= 0, "L_pr", L_pr, "L_pr >= 0 m")
+    require(L_br >= 0, "L_br", L_br, "L_br >= 0 m")
+    require(gamma > 1, "gamma", gamma, "gamma > 1 (ratio of specific heats)")
+    dmax = 3.0 / (2.0 * gamma + 3.0)
+    require(0 < delta < 1, "delta", delta, "0 < delta < 1")
+    require(delta <= dmax, "delta", delta,
+            f"delta <= 3/(2·gamma + 3) = {dmax:.4g} (otherwise the top-of-stroke cubic is not monotonic)")
+    require(k_stop > 0, "k_stop", k_stop, "k_stop > 0 N/m")
+    require(0 < delta_stop < 1, "delta_stop", delta_stop, "0 < delta_stop < 1")
+    require(k_series >= 0, "k_series", k_series, "k_series >= 0 N/m (0 = no series coil)")
+    require(k_series == 0 or L_series > 0, "L_series", L_series, "L_series > 0 m with a series coil")
+
+
+def gas_spring_force(length, **params):
+    """Gas-spring element force, N (positive pushes the ends apart); ``length`` in m, any shape.
+
+    Parameters (SI): p0, A0, stroke, gamma, delta, k_stop; optional L_pr, L_br (default 0),
+    delta_stop (default delta), k_series, L_series (default 0 = no series coil).
+    """
+    return _force(length, 0.0, *params_tuple(**params))
+
+
+def gas_spring_energy(length, **params):
+    """Stored energy, J, zero at the top of the stroke."""
+    return _energy(length, *params_tuple(**params))
+
+
+def gas_spring_stiffness(length, **params):
+    return _stiff(length, *params_tuple(**params))
+
+
+def gas_zone(length, **params):
+    return _zone(length, *params_tuple(**params))
+
+
+def top_force(**params):
+    """Initial over-pressure force p0·A0, N."""
+    p = _full(params)
+    return p["p0"] * p["A0"]
+
+
+def max_stiffness(p0, A0, stroke, L_pr, L_br, gamma, delta, k_stop, delta_stop, k_series, L_series,
+                  *, min_stroke_fraction=0.1):
+    """Largest tangent stiffness over the working range, N/m: the extension stop, or the gas at
+    ``min_stroke_fraction`` of the stroke remaining (the gas stiffens without bound)."""
+    ls = min_stroke_fraction * stroke
+    kg = gamma * p0 * A0 * (stroke / ls) ** gamma / ls
+    k = max(k_stop, kg)
+    if k_series > 0:
+        k = min(k, k_series) if k_series < k else k
+    return k

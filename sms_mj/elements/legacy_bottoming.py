@@ -1,0 +1,81 @@
+"""Legacy bottoming of prior research (thesis section 2.4.1 and appendix F.4).
+
+The stiffness is multiplied by a factor beyond the extreme lengths and the force is the
+secant law used in eq. F.31 (F = −k ΔL with the current k)::
+
+    k_eff(L) = f·k0  if L > L_max or L < L_min,  else k0
+    F(L)     = −k_eff(L) (L − L0)           (positive pushes the ends apart)
+
+With f = 2 and L_max = 281 this is the F.4 validation spring.  The force jumps by
+(f − 1)·k0·(L_max − L0) when L crosses L_max: that is the "large jump in the accelerations"
+the thesis reports, and it is why this law is kept only for reproducing prior work.  Within
+each zone F = −dU/dL with U = ½ k_eff (L − L0)²; across a threshold the energy jumps, so the
+law is not conservative.  Units: m, N/m, N.
+"""
+from __future__ import annotations
+
+from numba import njit
+
+from ._common import require, require_finite, vectorise
+
+LAW_ID = 3
+PARAMS = ("k0", "L0", "L_min", "L_max", "factor")
+
+
+@njit(cache=True)
+def stiffness_kernel(L, k0, L0, Lmin, Lmax, factor):
+    if L > Lmax or L < Lmin:
+        return factor * k0
+    return k0
+
+
+@njit(cache=True)
+def force_kernel(L, Ldot, k0, L0, Lmin, Lmax, factor):
+    return -stiffness_kernel(L, k0, L0, Lmin, Lmax, factor) * (L - L0)
+
+
+@njit(cache=True)
+def energy_kernel(L, k0, L0, Lmin, Lmax, factor):
+    d = L - L0
+    return 0.5 * stiffness_kernel(L, k0, L0, Lmin, Lmax, factor) * d * d
+
+
+@njit(cache=True)
+def zone_kernel(L, k0, L0, Lmin, Lmax, factor):
+    if L < Lmin:
+        return -2.0
+    if L > Lmax:
+        return 2.0
+    return 0.0
+
+
+_force = vectorise(force_kernel, 2, PARAMS)
+_energy = vectorise(energy_kernel, 1, PARAMS)
+_zone = vectorise(zone_kernel, 1, PARAMS)
+
+
+def validate(k0, L0, L_min, L_max, factor):
+    require_finite(k0=k0, L0=L0, L_min=L_min, L_max=L_max, factor=factor)
+    require(k0 > 0, "k0", k0, "k0 > 0 N/m")
+    require(L_min > 0, "L_min", L_min, "L_min > 0 m")
+    require(L_min < L_max, "L_min", L_min, f"L_min < L_max = {L_max}")
+    require(L_min < L0 < L_max, "L0", L0, f"L_min < L0 < L_max, i.e. ({L_min}, {L_max}) m")
+    require(factor >= 1, "factor", factor, "factor >= 1")
+
+
+def legacy_bottoming_force(length, *, k0, L0, L_min, L_max, factor):
+    """Force, N (positive pushes the ends apart), ``length`` in m of any shape."""
+    return _force(length, 0.0, k0, L0, L_min, L_max, factor)
+
+
+def legacy_bottoming_energy(length, *, k0, L0, L_min, L_max, factor):
+    """Zone-wise energy ½ k_eff (L − L0)², J (discontinuous at the thresholds)."""
+    return _energy(length, k0, L0, L_min, L_max, factor)
+
+
+def legacy_zone(length, *, k0, L0, L_min, L_max, factor):
+    return _zone(length, k0, L0, L_min, L_max, factor)
+
+
+def max_stiffness(k0, L0, L_min, L_max, factor):
+    return factor * k0

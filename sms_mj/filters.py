@@ -1,0 +1,19 @@
+"""Zero-phase Butterworth low-pass (the thesis filters outputs at 10 Hz and 5 Hz)."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import signal
+
+from .errors import InputError
+
+
+def lowpass(x, *, fs, cutoff_hz, order=4, axis=0):
+    """Zero-phase (forward–backward) Butterworth low-pass of ``x`` along ``axis``.
+
+    fs: sampling rate, Hz; cutoff_hz: −3 dB frequency of one pass, Hz (the forward–backward
+    pair has −6 dB there); order: of one pass.  Returns an array of the shape of ``x``.
+    """
+    if not (np.isfinite(cutoff_hz) and 0 < cutoff_hz < 0.5 * fs):
+        raise InputError(f"low-pass cutoff {cutoff_hz!r} Hz is out of range: accepted 0 < cutoff < {0.5 * fs:g} Hz (Nyquist)")
+    sos = signal.butter(order, cutoff_hz, btype="low", fs=fs, output="sos")
+    return signal.sosfiltfilt(sos, x, axis=axis)

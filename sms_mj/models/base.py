@@ -1,0 +1,185 @@
+"""Model description: MuJoCo specs built from parameters, with element metadata.
+
+A :class:`SeatModel` is the description only (bodies, joints, tendons carrying element laws,
+the seat measurement site, static loads).  :meth:`SeatModel.compile` turns it into an
+``MjModel`` for one deck excitation; the physics accessors live in :mod:`sms_mj.physics`
+and the scenario (what drives it, for how long) in :mod:`sms_mj.simulate`.
+
+Frame: world = deck frame; x forward, z up, the plane of motion is x–z, hinges turn about y.
+MuJoCo's gravity is off; gravity and the deck's inertial loads come from the native passive
+callback (:mod:`sms_mj.native`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from .. import deck as _deck
+from ..elements import LAWS
+from ..native import NUSER_TENDON
+
+HINGE = mujoco.mjtJoint.mjJNT_HINGE
+SLIDE = mujoco.mjtJoint.mjJNT_SLIDE
+SPHERE = mujoco.mjtGeom.mjGEOM_SPHERE
+CAPSULE = mujoco.mjtGeom.mjGEOM_CAPSULE
+SENS = mujoco.mjtSensor
+OBJ = mujoco.mjtObj
+
+
+@dataclass
+class Element:
+    """One tendon element: a force law between two sites."""
+
+    name: str
+    law: str
+    params: dict
+    site_a: str
+    site_b: str
+
+    @property
+    def module(self):
+        return LAWS[self.law]
+
+    def param_tuple(self):
+        mod = self.module
+        if self.law == "gas_spring":
+            return mod.params_tuple(**self.params)
+        missing = [p for p in mod.PARAMS if p not in self.params]
+        if missing:
+            raise ValueError(f"element {self.name!r} ({self.law}) misses parameter(s) {missing}")
+        extra = sorted(set(self.params) - set(mod.PARAMS))
+        if extra:
+            raise ValueError(f"element {self.name!r} ({self.law}) has unknown parameter(s) {extra}")
+        return tuple(float(self.params[p]) for p in mod.PARAMS)
+
+    def validate(self):
+        self.module.validate(*self.param_tuple())
+
+    def userdata(self):
+        vals = [float(self.module.LAW_ID), *self.param_tuple()]
+        return vals + [0.0] * (NUSER_TENDON - len(vals))
+
+    def force(self, length, rate):
+        """Element force, N (positive pushes apart), arrays of shape (n,)."""
+        return self.module._force(length, rate, *self.param_tuple())
+
+    def zone(self, length):
+        mod = self.module
+        if hasattr(mod, "_zone"):
+            return mod._zone(length, *self.param_tuple())
+        return np.zeros_like(np.asarray(length, dtype=float))
+
+    def energy(self, length):
+        mod = self.module
+        if hasattr(mod, "_energy"):
+            return mod._energy(length, *self.param_tuple())
+        return np.zeros_like(np.asarray(length, dtype=float))
+
+    def max_stiffness(self):
+        if self.law == "damper":
+            return 0.0
+        return self.module.max_stiffness(*self.param_tuple())
+
+    @property
+    def is_spring(self):
+        return self.law != "damper"
+
+
+@dataclass
+class SeatModel:
+    """A seat (or test rig) description built from parameters.
+
+    ``build`` is called with a fresh ``MjSpec`` and must add bodies, joints and sites; the
+    elements are added as spatial tendons here.  ``seat_site``: where the seat acceleration
+    is measured.  ``loads``: {body name: (fx, fy, fz) N} applied at the body's centre of mass
+    during dynamic runs (a step load from t = 0), not in the unloaded static equilibrium.
+    """
+
+    name: str
+    params: dict
+    build: object
+    elements: list
+    seat_site: str
+    loads: dict = field(default_factory=dict)
+    angle_joint: str | None = None
+    angle_offset: float = 0.0
+    description: str = ""
+    equality_solref: tuple = (0.002, 1.0)
+
+    def __post_init__(self):
+        for el in self.elements:
+            el.validate()
+
+    @property
+    def springs(self):
+        return [e for e in self.elements if e.is_spring]
+
+    def spec(self, *, deck: _deck.DeckExcitation | None = None, dt=1e-3, integrator="RK4"):
+        spec = mujoco.MjSpec()
+        spec.modelname = self.name
+        block = (deck or _deck.DeckExcitation()).pack().copy()
+        block[2] = 1.0  # gravity (and any deck motion) applied by the callback
+        spec.add_numeric(name="sms_mj", data=block.tolist())
+        spec.nuser_tendon = NUSER_TENDON
+        spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+        spec.option.gravity = [0.0, 0.0, 0.0]
+        spec.option.timestep = float(dt)
+        spec.option.integrator = getattr(mujoco.mjtIntegrator, f"mjINT_{integrator.upper()}")
+        spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+        self.build(spec, self)
+        for el in self.elements:
+            t = spec.add_tendon(name=el.name)
+            t.wrap_site(el.site_a)
+            t.wrap_site(el.site_b)
+            t.userdata = el.userdata()
+            t.rgba = [0.9, 0.5, 0.1, 1] if el.is_spring else [0.2, 0.4, 0.9, 1]
+            t.width = 0.005
+            spec.add_sensor(name=f"{el.name}_length", type=SENS.mjSENS_TENDONPOS, objtype=OBJ.mjOBJ_TENDON, objname=el.name)
+            spec.add_sensor(name=f"{el.name}_rate", type=SENS.mjSENS_TENDONVEL, objtype=OBJ.mjOBJ_TENDON, objname=el.name)
+        for kind, typ in (("pos", SENS.mjSENS_FRAMEPOS), ("vel", SENS.mjSENS_FRAMELINVEL), ("acc", SENS.mjSENS_FRAMELINACC)):
+            spec.add_sensor(name=f"seat_{kind}", type=typ, objtype=OBJ.mjOBJ_SITE, objname=self.seat_site)
+        if self.angle_joint is not None:
+            spec.add_sensor(name="angle", type=SENS.mjSENS_JOINTPOS, objtype=OBJ.mjOBJ_JOINT, objname=self.angle_joint)
+            spec.add_sensor(name="angle_rate", type=SENS.mjSENS_JOINTVEL, objtype=OBJ.mjOBJ_JOINT, objname=self.angle_joint)
+        for eq in spec.equalities:
+            eq.solref = list(self.equality_solref)
+            eq.solimp = [0.9999, 0.9999, 0.001, 0.5, 2.0]
+        return spec
+
+    def compile(self, *, deck=None, dt=1e-3, integrator="RK4"):
+        """Compiled ``MjModel`` for this description and deck excitation."""
+        return self.spec(deck=deck, dt=dt, integrator=integrator).compile()
+
+    def without_dampers(self):
+        """The same model with its damper elements removed (for free-vibration analyses)."""
+        import copy
+
+        other = copy.copy(self)
+        other.elements = [e for e in self.elements if e.is_spring]
+        return other
+
+    def to_xml(self):
+        return self.spec().to_xml()
+
+
+def inertial(body, mass, pos=(0, 0, 0), inertia=None):
+    """Explicit inertial properties: a point-like mass at ``pos`` (m, body frame)."""
+    body.mass = float(mass)
+    body.ipos = list(pos)
+    if inertia is None:
+        inertia = max(1e-9, 1e-6 * mass)
+    body.inertia = [inertia] * 3 if np.isscalar(inertia) else list(inertia)
+
+
+def visual_geom(body, kind, size, *, fromto=None, pos=None, rgba=(0.6, 0.6, 0.65, 1)):
+    g = body.add_geom(type=kind, size=list(size) + [0.0] * (3 - len(size)), rgba=list(rgba))
+    g.contype = 0
+    g.conaffinity = 0
+    g.mass = 0.0
+    if fromto is not None:
+        g.fromto = list(fromto)
+    if pos is not None:
+        g.pos = list(pos)
+    return g

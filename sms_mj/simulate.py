@@ -1,0 +1,204 @@
+"""Scenarios: static equilibrium, dynamic runs on a moving deck, run outputs and summary."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from scipy import optimize
+
+from . import G
+from .deck import DeckExcitation
+from .errors import InputError, InstabilityError
+from .filters import lowpass
+from .physics import SeatPhysics, absolute_acceleration
+from . import timestep as _timestep
+
+_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQPOS)
+
+
+def static_equilibrium(model, *, with_loads=False, extra_load=None, qpos0=None, dt=1e-3):
+    """Static equilibrium under gravity, spring preload and (optionally) the static loads.
+
+    Solves qacc(qpos, qvel = 0) = 0 (Newton–Powell, scipy ``root``) on the compiled model, so
+    the returned state is an exact rest state of the simulated system.  ``extra_load``
+    replaces the model's loads: {body: (fx, fy, fz)} in N.  Returns qpos, shape (nq,).
+    """
+    m = model.compile(dt=dt)
+    ph = SeatPhysics(model, m)
+    d = ph.d
+    loads = model.loads if extra_load is None else extra_load
+
+    def set_loads():
+        d.xfrc_applied[:] = 0
+        if with_loads:
+            for body, f in loads.items():
+                d.xfrc_applied[m.body(body).id, :3] = f
+
+    q = m.qpos0.copy() if qpos0 is None else np.asarray(qpos0, float).copy()
+
+    def resid(x):
+        d.qpos[:] = x
+        d.qvel[:] = 0
+        set_loads()
+        mujoco.mj_forward(m, d)
+        return d.qacc.copy()
+
+    sol = optimize.root(resid, q, method="hybr", options=dict(xtol=1e-13))
+    r = resid(sol.x)
+    scale = max(1.0, float(np.max(np.abs(resid(q)))))
+    if not np.all(np.isfinite(sol.x)) or np.max(np.abs(r)) > 1e-7 * scale:
+        raise InstabilityError(f"static equilibrium of {model.name!r} not found (residual qacc {np.max(np.abs(r)):.3g})")
+    return sol.x
+
+
+@dataclass
+class Result:
+    """Time histories of one run (arrays of shape (n,) or (n, k); SI, deck axes)."""
+
+    model: object
+    t: np.ndarray
+    dt: float
+    omega_max: float
+    stiffest: str
+    deck: dict
+    deck_velocity: np.ndarray
+    seat_rel_pos: np.ndarray
+    seat_rel_vel: np.ndarray
+    seat_rel_acc: np.ndarray
+    seat_acc: np.ndarray
+    element_names: list
+    lengths: np.ndarray
+    rates: np.ndarray
+    forces: np.ndarray
+    zones: np.ndarray
+    events: list
+    angle: np.ndarray | None
+    qpos: np.ndarray
+    body_pos: np.ndarray
+    lowpass_hz: float | None = None
+    summary: dict = field(default_factory=dict)
+
+    @property
+    def springs(self):
+        return [i for i, e in enumerate(self.model.elements) if e.is_spring]
+
+
+def _events(model, t, zones):
+    """Entries into the transition zone (|zone| = 1) and the hard zone (|zone| = 2)."""
+    out = []
+    for i, el in enumerate(model.elements):
+        if not el.is_spring:
+            continue
+        z = zones[:, i]
+        a = np.abs(z)
+        prev = np.concatenate([[0.0], a[:-1]])
+        for k in np.flatnonzero((a > prev) & (a >= 1)):
+            kind = "hard" if a[k] >= 2 else "transition"
+            out.append(dict(element=el.name, kind=kind, end="long" if z[k] > 0 else "short", t=float(t[k])))
+    return out
+
+
+def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, integrator="RK4",
+             start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True):
+    """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
+
+    dt: step, s (None: chosen from the stiffest element, see :mod:`sms_mj.timestep`).
+    start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).
+    loads: apply the model's step loads from t = 0.  lowpass_hz: optional zero-phase
+    Butterworth low-pass of the reported accelerations.  Returns a :class:`Result`.
+    """
+    deck = deck or DeckExcitation()
+    if not (np.isfinite(duration) and duration > 0):
+        raise InputError(f"duration {duration!r} s is out of range: accepted duration > 0 s")
+    integ = integrator.upper()
+    if integ not in _timestep.STABLE:
+        raise InputError(f"integrator {integrator!r}: accepted {sorted(_timestep.STABLE)}")
+    q0 = static_equilibrium(model) if start == "static" else None
+    m = model.compile(deck=deck, dt=1e-3, integrator=integ)
+    ph = SeatPhysics(model, m)
+    if q0 is not None:
+        ph.d.qpos[:] = q0
+    h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=deck.shortest_feature())
+    m.opt.timestep = h
+    d = ph.d
+    mujoco.mj_resetData(m, d)
+    if q0 is not None:
+        d.qpos[:] = q0
+    ph.apply_loads(loads)
+    n = int(round(duration / h)) + 1
+    sd = np.empty((n, m.nsensordata))
+    qp = np.empty((n, m.nq))
+    nb = m.nbody
+    xp = np.empty((n, nb, 3)) if record_bodies else np.empty((0, nb, 3))
+    for k in range(n):
+        qp[k] = d.qpos
+        mujoco.mj_step(m, d)
+        sd[k] = d.sensordata
+        if record_bodies:
+            xp[k] = d.xpos  # positions of the state stepped from (mj_step runs forward first)
+    bad = [int(d.warning[wi].number) for wi in _WARNINGS]
+    if any(bad) or not np.all(np.isfinite(sd)):
+        k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
+        where = f" at t = {k * h:.4g} s" if k is not None else ""
+        raise InstabilityError(
+            f"simulation of {model.name!r} became unstable{where} (MuJoCo warnings {bad}, dt = {h:.3g} s, "
+            f"stiffest element '{name}', ω_max = {w:.4g} rad/s at the start); "
+            f"retry with --dt {h / 4:.3g} or less, or check that no element is driven past its limits")
+    t = np.arange(n) * h
+    ds = deck.evaluate(t)
+    rel_pos = ph.sensor("seat_pos", sd)
+    rel_vel = ph.sensor("seat_vel", sd)
+    rel_acc = ph.sensor("seat_acc", sd).copy()
+    seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
+    L = np.stack([ph.sensor(f"{e.name}_length", sd)[:, 0] for e in model.elements], axis=1)
+    V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
+    F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
+    Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
+    angle = None
+    if model.angle_joint is not None:
+        angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset
+    if lowpass_hz:
+        seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+        rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+    res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
+                 deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
+                 seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
+                 lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
+                 qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz)
+    res.summary = summarise(res)
+    return res
+
+
+def summarise(res):
+    """Summary of a run: peaks in g (labelled), transmissibility (eq. 2.29), lengths in m."""
+    az_seat = res.seat_acc[:, 2]
+    az_deck = res.deck["az"]
+    k = int(np.argmax(az_seat))
+    deck_peak = float(np.max(az_deck))
+    springs = res.springs or list(range(len(res.element_names)))
+    Ls = res.lengths[:, springs[0]]
+    s = dict(
+        peak_seat_accel_g=float(az_seat[k] / G),
+        time_of_peak_s=float(res.t[k]),
+        peak_seat_accel_x_g=float(np.max(np.abs(res.seat_acc[:, 0])) / G),
+        peak_deck_accel_g=deck_peak / G,
+        transmissibility=float(az_seat[k] / deck_peak) if deck_peak > 0 else None,
+        min_spring_length_m=float(np.min(Ls)),
+        max_spring_length_m=float(np.max(Ls)),
+        min_element_length_m={n: float(np.min(res.lengths[:, i])) for i, n in enumerate(res.element_names)},
+        max_element_length_m={n: float(np.max(res.lengths[:, i])) for i, n in enumerate(res.element_names)},
+        bottoming_events=sum(1 for e in res.events if e["kind"] == "hard"),
+        transition_events=sum(1 for e in res.events if e["kind"] == "transition"),
+        events=res.events,
+        dt_s=res.dt,
+        omega_max_rad_s=res.omega_max,
+        stiffest_element=res.stiffest,
+        duration_s=float(res.t[-1]),
+        lowpass_hz=res.lowpass_hz,
+    )
+    if res.angle is not None:
+        s["theta_start_deg"] = math.degrees(res.angle[0])
+        s["theta_end_deg"] = math.degrees(res.angle[-1])
+    return s

@@ -1,0 +1,53 @@
+"""Time-step choice from the stiffest element.
+
+For each element, the mass it acts on is m_eff = 1/(J M⁻¹ Jᵀ) at the starting configuration;
+a spring's highest frequency is ω = √(k_max/m_eff) (k_max: the largest tangent stiffness the
+law can reach, i.e. the bottomed stiffness) and a damper's rate is c/m_eff.  The step is
+h = 0.3/ω_max (RK4 is accurate at h·ω ≈ 0.2–0.5, notes/mujoco-4.md), at most ``h_max`` and at
+most 1/200 of the shortest input feature (pulse duration).  A requested step with
+h·ω_max above the integrator's stability bound is refused.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .errors import InputError
+
+ACCURATE = 0.3
+STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
+
+
+def stiffest(model, physics):
+    """(ω_max rad/s, element name, description) of the stiffest element."""
+    meff = physics.effective_masses()
+    best = (0.0, None, "")
+    for el, me in zip(model.elements, meff):
+        if not np.isfinite(me):
+            continue
+        if el.is_spring:
+            w = math.sqrt(el.max_stiffness() / me)
+            why = f"k_max={el.max_stiffness():.4g} N/m on m_eff={me:.4g} kg"
+        else:
+            w = el.params["c"] / me
+            why = f"c={el.params['c']:.4g} N·s/m on m_eff={me:.4g} kg"
+        if w > best[0]:
+            best = (w, el.name, why)
+    return best
+
+
+def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=math.inf):
+    """Return (dt s, ω_max rad/s, element name).  Raises InputError for an unstable ``dt``."""
+    w, name, why = stiffest(model, physics)
+    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0)
+    if dt is None:
+        return auto, w, name
+    if not (np.isfinite(dt) and dt > 0):
+        raise InputError(f"--dt {dt!r} is out of range: accepted dt > 0 s")
+    limit = STABLE[integrator.upper()]
+    if w * dt > limit:
+        raise InputError(
+            f"--dt {dt:g} s is unstable for element '{name}' ({why}): h·ω_max = {w * dt:.3g} > {limit} "
+            f"({integrator} stability bound); use --dt <= {limit / w:.3g} s (accurate: {auto:.3g} s)")
+    return float(dt), w, name
