@@ -101,7 +101,8 @@ def _events(model, t, zones):
 
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, integrator="RK4",
-             start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True):
+             start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
+             initial_qpos=None):
     """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
 
     dt: step, s (None: chosen from the stiffest element, see :mod:`sms_mj.timestep`).
@@ -115,7 +116,10 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, in
     integ = integrator.upper()
     if integ not in _timestep.STABLE:
         raise InputError(f"integrator {integrator!r}: accepted {sorted(_timestep.STABLE)}")
-    q0 = static_equilibrium(model) if start == "static" else None
+    if initial_qpos is not None:
+        q0 = np.asarray(initial_qpos, float)
+    else:
+        q0 = static_equilibrium(model) if start == "static" else None
     m = model.compile(deck=deck, dt=1e-3, integrator=integ)
     ph = SeatPhysics(model, m)
     if q0 is not None:

@@ -1,0 +1,270 @@
+"""Command line: ``sms-mj <subcommand> [--json] [--out DIR]``.
+
+Exit code 2 with one message on stderr for bad input or a simulation that blew up; files are
+written to temporary names and renamed, so a failed run leaves nothing behind.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import G, __version__
+from .errors import InputError, InstabilityError
+
+
+def _common(p):
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout, nothing else")
+    p.add_argument("--out", type=Path, help="directory for output files")
+
+
+def _model_args(p):
+    p.add_argument("--model", default="sdof", help="registered model: sdof, drop, linkage-f3 (default sdof)")
+    p.add_argument("--fn-hz", type=float, help="sdof: natural frequency, Hz (default 2)")
+    p.add_argument("--zeta", type=float, help="sdof: damping ratio (default 1)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="any model parameter (SI units), repeatable")
+
+
+def _build_model(a, *, extra=None):
+    from .models import MODELS, build
+
+    if a.model not in MODELS:
+        raise InputError(f"--model {a.model!r} is unknown: accepted {', '.join(sorted(MODELS))}")
+    params = {}
+    for item in a.param:
+        if "=" not in item:
+            raise InputError(f"--param {item!r}: expected NAME=VALUE")
+        k, v = item.split("=", 1)
+        try:
+            params[k.strip()] = float(v)
+        except ValueError:
+            params[k.strip()] = v.strip()
+    if a.model == "sdof":
+        params.setdefault("fn_hz", a.fn_hz)
+        params.setdefault("zeta", a.zeta)
+    elif a.fn_hz is not None or a.zeta is not None:
+        raise InputError(f"--fn-hz/--zeta apply to the sdof model only; use --param for {a.model}")
+    params.update(extra or {})
+    try:
+        return build(a.model, **params)
+    except ValueError as e:
+        raise InputError(f"model {a.model}: {e}") from None
+
+
+def _deck(a, model):
+    from .deck import HalfSine, DeckExcitation, drop_test_deck
+    from .io import read_record
+
+    if a.record is not None and a.pulse is not None:
+        raise InputError("give either --pulse or --record, not both")
+    if a.record is not None:
+        return read_record(a.record, units=a.units)
+    pulse = a.pulse
+    if pulse is None and model.name in ("sdof", "drop"):
+        pulse = "half-sine"
+    if pulse is None:
+        return DeckExcitation()
+    if pulse != "half-sine":
+        raise InputError(f"--pulse {pulse!r}: accepted half-sine")
+    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+    hs = HalfSine(a.peak_g * G, a.duration_ms / 1000.0)
+    if a.drop:
+        return drop_test_deck(hs)
+    ch = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}[a.channel]
+    if ch == "pitch_acc":
+        hs = HalfSine(a.peak_g, a.duration_ms / 1000.0)  # rad/s² for pitch
+    return DeckExcitation(**{ch: hs})
+
+
+def _emit(a, obj, text):
+    if a.json:
+        sys.stdout.write(json.dumps(obj, default=_default) + "\n")
+    else:
+        sys.stdout.write(text + "\n")
+
+
+def _default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(type(o))
+
+
+def cmd_simulate(a):
+    from .io import write_csv, write_json
+    from .simulate import simulate
+
+    model = _build_model(a)
+    deck = _deck(a, model)
+    if a.duration is not None:
+        duration = a.duration
+    elif model.name == "linkage-f3":
+        duration = 5.0
+    else:
+        duration = deck.duration + 2.0
+    res = simulate(model, deck, duration=duration, dt=a.dt, integrator=a.integrator,
+                   lowpass_hz=a.lowpass_hz)
+    s = dict(res.summary)
+    s["model"] = model.name
+    if a.out:
+        cols = [res.t, res.deck["ax"], res.deck["az"], res.deck["pitch_acc"], res.seat_acc[:, 0], res.seat_acc[:, 2]]
+        header = ["t", "deck_ax", "deck_az", "deck_pitch_acc", "seat_ax", "seat_az"]
+        for i, n in enumerate(res.element_names):
+            cols += [res.lengths[:, i], res.rates[:, i], res.forces[:, i]]
+            header += [f"{n}_length", f"{n}_rate", f"{n}_force"]
+        if res.angle is not None:
+            cols.append(res.angle)
+            header.append("theta")
+        write_csv(a.out / "timeseries.csv", header, cols)
+        write_json(a.out / "summary.json", s)
+    if a.rerun is not None:
+        from .recording import write_recording
+
+        path = Path("logs") / f"{model.name}.rrd" if a.rerun == "" else Path(a.rerun)
+        write_recording(res, path, tendon_points=_tendon_points(model, res))
+        s["recording"] = str(path)
+    text = (f"{model.name}: peak seat acceleration {s['peak_seat_accel_g']:.3f} g at {s['time_of_peak_s']:.3f} s, "
+            f"TF {s['transmissibility'] if s['transmissibility'] is None else round(s['transmissibility'], 4)}, "
+            f"spring length {s['min_spring_length_m']:.4g}–{s['max_spring_length_m']:.4g} m, "
+            f"{s['bottoming_events']} bottoming events, dt {s['dt_s']:.3g} s")
+    if "theta_start_deg" in s:
+        text += f", θ {s['theta_start_deg']:.3f}° → {s['theta_end_deg']:.3f}°"
+    _emit(a, s, text)
+
+
+def _tendon_points(model, res):
+    """End points of every element over time, shape (n, n_elements, 2, 3), m."""
+    import mujoco
+
+    m = model.compile()
+    d = mujoco.MjData(m)
+    out = np.zeros((res.t.size, len(model.elements), 2, 3))
+    ids = [(m.site(e.site_a).id, m.site(e.site_b).id) for e in model.elements]
+    for k in range(res.t.size):
+        d.qpos[:] = res.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        for i, (sa, sb) in enumerate(ids):
+            out[k, i, 0] = d.site_xpos[sa]
+            out[k, i, 1] = d.site_xpos[sb]
+    return out
+
+
+def cmd_static(a):
+    from .simulate import static_equilibrium
+
+    model = _build_model(a)
+    loads = dict(model.loads)
+    if a.load_n is not None:
+        if not np.isfinite(a.load_n):
+            raise InputError(f"--load-n {a.load_n!r} must be finite")
+        if not loads:
+            raise InputError(f"--load-n: model {model.name} has no load point")
+        body = next(iter(loads))
+        loads = {body: (0.0, 0.0, a.load_n)}
+    q = static_equilibrium(model, with_loads=True, extra_load=loads)
+    out = dict(model=model.name, qpos=list(map(float, q)), loads_n={k: list(v) for k, v in loads.items()})
+    if model.angle_joint is not None:
+        j = model.compile().joint(model.angle_joint)
+        out["theta_deg"] = math.degrees(q[j.qposadr[0]] + model.angle_offset)
+    if a.out:
+        from .io import write_json
+
+        write_json(a.out / "static.json", out)
+    _emit(a, out, f"{model.name}: static equilibrium " + (f"θ = {out['theta_deg']:.4f}°" if "theta_deg" in out else f"qpos = {out['qpos']}"))
+
+
+def cmd_transmissibility(a):
+    from .io import atomic_write, write_csv, write_json
+    from .transmissibility import plot, transmissibility_curves
+
+    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+    if not (2 <= a.points <= 2000):
+        raise InputError(f"--points {a.points} is out of range: accepted 2..2000")
+    c = transmissibility_curves(peak_g=a.peak_g, duration_ms=a.duration_ms, n_fn=a.points)
+    if a.out:
+        write_json(a.out / "transmissibility.json", c)
+        header = ["fn_hz", "R"] + [f"tf_zeta_{z:g}" for z in c["zeta"]]
+        write_csv(a.out / "transmissibility.csv", header, [c["fn_hz"], c["R"][0], *c["tf"]])
+        atomic_write(a.out / "transmissibility.png", lambda p: plot(c, p.with_suffix(".png")) or p.with_suffix(".png").rename(p))
+    text = "\n".join(f"zeta {z:g}: max TF {max(tf):.3f}" for z, tf in zip(c["zeta"], c["tf"]))
+    _emit(a, c, text)
+
+
+def cmd_modes(a):
+    from .analysis import natural_frequencies
+
+    model = _build_model(a)
+    nf = natural_frequencies(model)
+    out = dict(model=model.name, **nf)
+    _emit(a, out, f"{model.name}: linearised {['%.4g' % f for f in nf['linearised_hz'][:3]]} Hz, "
+                  f"FFT {['%.4g' % f for f in nf['fft_hz'][:3]]} Hz")
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="sms-mj", description="Shock-mitigating seat simulation on a moving deck")
+    p.add_argument("--version", action="version", version=f"sms-mj {__version__}")
+    sub = p.add_subparsers(dest="cmd", required=False)
+
+    s = sub.add_parser("simulate", help="dynamic run of a seat model on a deck excitation")
+    _model_args(s)
+    s.add_argument("--pulse", choices=None, help="half-sine (default for sdof and drop)")
+    s.add_argument("--peak-g", type=float, default=4.0, help="pulse peak, g (default 4)")
+    s.add_argument("--duration-ms", type=float, default=200.0, help="pulse duration, ms (default 200)")
+    s.add_argument("--channel", choices=("heave", "surge", "pitch"), default="heave",
+                   help="which deck motion the pulse drives (pitch: --peak-g is read as rad/s²)")
+    s.add_argument("--drop", action="store_true", help="drop-test mode: fall at Δv, the pulse stops the deck")
+    s.add_argument("--record", type=Path, help="CSV deck record: t [s] and any of ax, az, pitch_acc")
+    s.add_argument("--units", choices=("si", "g"), default="si", help="units of ax, az in --record")
+    s.add_argument("--duration", type=float, help="simulated time, s")
+    s.add_argument("--dt", type=float, help="time step, s (default: from the stiffest element)")
+    s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
+    s.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass of accelerations, Hz")
+    s.add_argument("--rerun", nargs="?", const="", help="write a rerun recording (default logs/<model>.rrd)")
+    _common(s)
+    s.set_defaults(func=cmd_simulate)
+
+    st = sub.add_parser("static", help="static equilibrium under gravity, preload and a load")
+    _model_args(st)
+    st.add_argument("--load-n", type=float, help="vertical load at the load point, N (default: the model's)")
+    _common(st)
+    st.set_defaults(func=cmd_static)
+
+    t = sub.add_parser("transmissibility", help="shock transmissibility curves (figures 2.3, 2.4)")
+    t.add_argument("--peak-g", type=float, default=4.0)
+    t.add_argument("--duration-ms", type=float, default=200.0)
+    t.add_argument("--points", type=int, default=60, help="natural frequencies from 0.1 to 20 Hz")
+    _common(t)
+    t.set_defaults(func=cmd_transmissibility)
+
+    mo = sub.add_parser("modes", help="natural frequencies: linearised model and FFT of a free response")
+    _model_args(mo)
+    _common(mo)
+    mo.set_defaults(func=cmd_modes)
+    return p
+
+
+def main(argv=None):
+    p = parser()
+    a = p.parse_args(argv)
+    if a.cmd is None:
+        a = p.parse_args(["simulate"] + (argv if argv is not None else sys.argv[1:]))
+    try:
+        a.func(a)
+    except (InputError, InstabilityError, ValueError) as e:
+        sys.stderr.write(f"sms-mj: error: {e}\n")
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
