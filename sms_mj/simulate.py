@@ -160,6 +160,13 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, in
     V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
     F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
     Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
+    for i, e in enumerate(model.elements):
+        if np.min(L[:, i]) < 1e-3 * L[0, i]:
+            k = int(np.argmin(L[:, i]))
+            raise InstabilityError(
+                f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
+                "its end points passed through each other, so the result would be wrong; "
+                "lengthen the element (for sdof: --param spring_length=...) or add bottoming")
     angle = None
     if model.angle_joint is not None:
         angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset

@@ -4,7 +4,12 @@ For each element, the mass it acts on is m_eff = 1/(J M⁻¹ Jᵀ) at the starti
 a spring's highest frequency is ω = √(k_max/m_eff) (k_max: the largest tangent stiffness the
 law can reach, i.e. the bottomed stiffness) and a damper's rate is c/m_eff.  The step is
 h = 0.3/ω_max (RK4 is accurate at h·ω ≈ 0.2–0.5, notes/mujoco-4.md), at most ``h_max`` and at
-most 1/200 of the shortest input feature (pulse duration).  A requested step with
+most 1/200 of the shortest input feature (pulse duration).  A law whose force jumps (the
+legacy bottoming) makes fixed-step RK4 first order at each crossing: the misplaced impulse
+moves the mass by about ½(ΔF/m_eff)h², so the step is also kept below
+√(2·ε·ℓ·m_eff/ΔF) with ε = 1e-6 and ℓ the distance of the jump from the free length
+(measured on linkage-f3: angle error 4e-3 rad at h = 1 ms, 8e-5 rad at the rule's step).
+A requested step with
 h·ω_max above the integrator's stability bound is refused.
 """
 from __future__ import annotations
@@ -37,10 +42,27 @@ def stiffest(model, physics):
     return best
 
 
+JUMP_EPS = 1e-6
+
+
+def jump_step(model, physics):
+    """Largest step that resolves every force jump, s (inf without jumps)."""
+    meff = physics.effective_masses()
+    h = math.inf
+    for el, me in zip(model.elements, meff):
+        fj = getattr(el.module, "force_jump", None)
+        if fj is None or not np.isfinite(me):
+            continue
+        dF, ell = fj(*el.param_tuple())
+        if dF > 0:
+            h = min(h, math.sqrt(2 * JUMP_EPS * ell * me / dF))
+    return h
+
+
 def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=math.inf):
     """Return (dt s, ω_max rad/s, element name).  Raises InputError for an unstable ``dt``."""
     w, name, why = stiffest(model, physics)
-    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0)
+    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0, jump_step(model, physics))
     if dt is None:
         return auto, w, name
     if not (np.isfinite(dt) and dt > 0):

@@ -77,5 +77,12 @@ def legacy_zone(length, *, k0, L0, L_min, L_max, factor):
     return _zone(length, k0, L0, L_min, L_max, factor)
 
 
+def force_jump(k0, L0, L_min, L_max, factor):
+    """(largest force jump N, its distance from L0 m): the discontinuity the step must resolve."""
+    up = (factor - 1) * k0 * (L_max - L0)
+    down = (factor - 1) * k0 * (L0 - L_min)
+    return (up, L_max - L0) if up >= down else (down, L0 - L_min)
+
+
 def max_stiffness(k0, L0, L_min, L_max, factor):
     return factor * k0

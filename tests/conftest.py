@@ -1,0 +1,9 @@
+import os
+
+from hypothesis import HealthCheck, settings
+
+# CI runs reduced versions of the property studies; SMS_MJ_FULL=1 runs the full ones.
+FULL = os.environ.get("SMS_MJ_FULL") == "1"
+settings.register_profile("ci", max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("full", max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("full" if FULL else "ci")
