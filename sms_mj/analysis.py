@@ -41,7 +41,7 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     """Modes of the model linearised about its static equilibrium (hinge/slide joints).
 
     The dynamics ẍ = qacc(q, q̇) are differentiated by central differences and restricted to
-    the null space N of the equality constraints (q = q_eq + N s).  Returns a dict:
+    the null space N of the equality constraints (q = q_eq + N s, s̈ = (NᵀMN)⁻¹NᵀM q̈).  Returns a dict:
     ``undamped_hz`` (sorted, from the eigenvalues of −∂s̈/∂s, i.e. M⁻¹K as in eq. F.16),
     ``damped`` (list of {f_n_hz, zeta, f_d_hz} from the first-order system, one per mode).
     """
@@ -59,7 +59,12 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
         Av[:, i] = (_qacc(m, d, q0, e) - _qacc(m, d, q0, -e)) / (2 * eps)
     Jeq = _equality_jacobian(m, d, q0)
     N = linalg.null_space(Jeq) if Jeq.shape[0] else np.eye(nv)
-    Np = np.linalg.pinv(N)
+    # mass-weighted projection: Nᵀ M q̈ = Nᵀ f, where the constraint forces Jᵀλ drop out
+    d.qpos[:] = q0
+    mujoco.mj_forward(m, d)
+    M = np.zeros((nv, nv))
+    mujoco.mj_fullM(m, d, M)
+    Np = np.linalg.solve(N.T @ M @ N, N.T @ M)
     Kr = -(Np @ Aq @ N)
     Cr = -(Np @ Av @ N)
     w2 = np.sort(np.real(np.linalg.eigvals(Kr)))

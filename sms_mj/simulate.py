@@ -161,8 +161,11 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, in
     F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
     Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
     for i, e in enumerate(model.elements):
-        if np.min(L[:, i]) < 1e-3 * L[0, i]:
-            k = int(np.argmin(L[:, i]))
+        # the end points passed through each other: the length reached (nearly) zero within
+        # one step, i.e. a cusp where the length rate flips sign
+        k = int(np.argmin(L[:, i]))
+        vk = max(abs(V[max(k - 1, 0), i]), abs(V[min(k + 1, n - 1), i]))
+        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h:
             raise InstabilityError(
                 f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
                 "its end points passed through each other, so the result would be wrong; "
