@@ -1,0 +1,19 @@
+"""The committed MJCF files are what the builders produce, and they load in MuJoCo."""
+from pathlib import Path
+
+import mujoco
+import pytest
+
+from sms_mj.export import folder, model_xml, scene_xml
+from sms_mj.models import MODELS
+
+ROOT = Path(__file__).resolve().parents[2] / "mjcf_models"
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_committed_xml_matches_builder(name):
+    d = ROOT / folder(name)
+    assert (d / f"{folder(name)}.xml").read_text() == model_xml(name), "run python -m sms_mj.export"
+    assert (d / "scene.xml").read_text() == scene_xml(name)
+    assert (d / "README.md").exists()
+    mujoco.MjModel.from_xml_path(str(d / "scene.xml"))
