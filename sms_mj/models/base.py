@@ -164,6 +164,22 @@ class SeatModel:
         return self.spec().to_xml()
 
 
+def merge_params(model_name, defaults, overrides, positive=()):
+    """Defaults updated by the non-None overrides; unknown names and non-positive values of
+    the ``positive`` parameters raise ValueError naming the parameter."""
+    from ..elements._common import require, require_finite
+
+    unknown = set(overrides) - set(defaults)
+    if unknown:
+        raise ValueError(f"unknown {model_name} parameter(s) {sorted(unknown)}: accepted {sorted(defaults)}")
+    p = dict(defaults)
+    p.update({k: v for k, v in overrides.items() if v is not None})
+    for name in positive:
+        require_finite(**{name: p[name]})
+        require(p[name] > 0, name, p[name], f"{name} > 0")
+    return p
+
+
 def inertial(body, mass, pos=(0, 0, 0), inertia=None):
     """Explicit inertial properties: a point-like mass at ``pos`` (m, body frame)."""
     body.mass = float(mass)

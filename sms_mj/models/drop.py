@@ -16,7 +16,7 @@ import math
 
 from .. import G
 from ..elements._common import require, require_finite
-from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, visual_geom
+from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(m1=500.0, m2=40.0, m3=100.0, f_suspension_hz=2.0, zeta=0.5, f_occupant_hz=8.4,
                 h1=0.4, h2=0.3, stroke=0.0, k_bottom=0.0, delta=0.2)
@@ -41,14 +41,7 @@ def _build(spec, model):
 
 
 def build_drop(**overrides):
-    p = dict(DEFAULTS)
-    unknown = set(overrides) - set(p)
-    if unknown:
-        raise ValueError(f"unknown drop parameter(s) {sorted(unknown)}: accepted {sorted(p)}")
-    p.update({k: v for k, v in overrides.items() if v is not None})
-    for name in ("m1", "m2", "m3", "f_suspension_hz", "f_occupant_hz", "h1", "h2"):
-        require_finite(**{name: p[name]})
-        require(p[name] > 0, name, p[name], f"{name} > 0")
+    p = merge_params("drop", DEFAULTS, overrides, positive=("m1", "m2", "m3", "f_suspension_hz", "f_occupant_hz", "h1", "h2"))
     require(p["zeta"] >= 0, "zeta", p["zeta"], "zeta >= 0")
     mt = p["m2"] + p["m3"]
     k1 = (2 * math.pi * p["f_suspension_hz"]) ** 2 * mt

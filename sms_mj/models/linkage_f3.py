@@ -17,7 +17,7 @@ import math
 import mujoco
 
 from ..elements._common import require, require_finite
-from .base import HINGE, CAPSULE, SPHERE, Element, SeatModel, inertial, visual_geom
+from .base import HINGE, CAPSULE, SPHERE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(L_AB=100.0, L_BC=200.0, k=1500.0, L0=275.0, L_min=1.0, L_max=281.0, factor=2.0,
                 c=100.0, m_B=18.0, m_C=18.0, P=-5000.0, theta_ref_deg=50.0, bottoming="legacy",
@@ -52,14 +52,7 @@ def _build(spec, model):
 
 
 def build_linkage_f3(**overrides):
-    p = dict(DEFAULTS)
-    unknown = set(overrides) - set(p)
-    if unknown:
-        raise ValueError(f"unknown linkage-f3 parameter(s) {sorted(unknown)}: accepted {sorted(p)}")
-    p.update({k: v for k, v in overrides.items() if v is not None})
-    for name in ("L_AB", "L_BC", "k", "m_B", "m_C"):
-        require_finite(**{name: p[name]})
-        require(p[name] > 0, name, p[name], f"{name} > 0")
+    p = merge_params("linkage-f3", DEFAULTS, overrides, positive=("L_AB", "L_BC", "k", "m_B", "m_C"))
     require(p["c"] >= 0, "c", p["c"], "c >= 0 N·s/m")
     require(p["bottoming"] in ("legacy", "cubic"), "bottoming", p["bottoming"], "'legacy' or 'cubic'")
     if p["bottoming"] == "legacy":

@@ -20,7 +20,7 @@ import math
 
 from .. import G
 from ..elements._common import require, require_finite
-from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, visual_geom
+from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(fn_hz=2.0, zeta=1.0, m_craft=10000.0, m_seat=140.0, spring_length=0.5, tuning="effective")
 
@@ -52,14 +52,7 @@ def _build(spec, model):
 
 
 def build_sdof(**overrides):
-    p = dict(DEFAULTS)
-    unknown = set(overrides) - set(p)
-    if unknown:
-        raise ValueError(f"unknown sdof parameter(s) {sorted(unknown)}: accepted {sorted(p)}")
-    p.update({k: v for k, v in overrides.items() if v is not None})
-    for name in ("fn_hz", "m_craft", "m_seat", "spring_length"):
-        require_finite(**{name: p[name]})
-        require(p[name] > 0, name, p[name], f"{name} > 0")
+    p = merge_params("sdof", DEFAULTS, overrides, positive=("fn_hz", "m_craft", "m_seat", "spring_length"))
     require_finite(zeta=p["zeta"])
     require(p["zeta"] >= 0, "zeta", p["zeta"], "zeta >= 0")
     require(p["tuning"] in ("effective", "seat"), "tuning", p["tuning"], "'effective' or 'seat'")
