@@ -117,8 +117,7 @@ def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3):
     Jeq = _equality_jacobian(m, d, q0)
     N = linalg.null_space(Jeq) if Jeq.shape[0] else np.eye(m.nv)
     kick = N @ np.linspace(1.0, 0.5, N.shape[1]) * amplitude
-    res = simulate(free, duration=duration, start="reference", loads=False, record_bodies=False,
-                   **_start_from(free, q0 + kick))
+    res = simulate(free, duration=duration, loads=False, record_bodies=False, initial_qpos=q0 + kick)
     x = res.seat_rel_pos - res.seat_rel_pos.mean(axis=0)
     n = x.shape[0]
     win = np.hanning(n)
@@ -143,11 +142,6 @@ def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3):
         shift = 0.5 * (a - c) / den if den != 0 else 0.0
         out.append(float(f[i] + shift * (f[1] - f[0])))
     return sorted(out)
-
-
-def _start_from(model, qpos):
-    """simulate() keywords that start from a given configuration at rest."""
-    return dict(initial_qpos=qpos)
 
 
 def natural_frequencies(model):

@@ -195,7 +195,7 @@ def cmd_transmissibility(a):
         write_json(a.out / "transmissibility.json", c)
         header = ["fn_hz", "R"] + [f"tf_zeta_{z:g}" for z in c["zeta"]]
         write_csv(a.out / "transmissibility.csv", header, [c["fn_hz"], c["R"][0], *c["tf"]])
-        atomic_write(a.out / "transmissibility.png", lambda p: plot(c, p.with_suffix(".png")) or p.with_suffix(".png").rename(p))
+        atomic_write(a.out / "transmissibility.png", lambda p: plot(c, p))
     text = "\n".join(f"zeta {z:g}: max TF {max(tf):.3f}" for z, tf in zip(c["zeta"], c["tf"]))
     _emit(a, c, text)
 

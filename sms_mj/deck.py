@@ -185,7 +185,7 @@ class DeckExcitation:
         block = np.zeros(HEADER + 6 * n)
         block[0] = MAGIC
         block[1] = LAYOUT_VERSION
-        block[2] = 1.0 if self.is_active else 0.0
+        block[2] = 1.0  # gravity and deck loads on (the callback skips both when 0)
         block[3] = G
         block[4] = n
         for c, name in enumerate(CHANNELS):

@@ -175,10 +175,17 @@ def _cross(a0, a1, a2, b0, b1, b2):
     return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
+@njit(inline="always")
+def _world_inertia(R, i0, i1, i2):
+    """R diag(i) Rᵀ as a 9-tuple (row major), without allocating (this runs every stage)."""
+    def e(r, q):
+        return R[3 * r] * i0 * R[3 * q] + R[3 * r + 1] * i1 * R[3 * q + 1] + R[3 * r + 2] * i2 * R[3 * q + 2]
+    return (e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2))
+
+
 @njit
 def _apply_deck(m, d, num):
     nbody = _size(m, OM_NBODY)
-    nv = _size(m, OM_NV)
     st = _deck.deck_state(num, _f64p(d + OD_TIME)[0])
     ax, az, alpha, omega, phi = st[0], st[1], st[2], st[3], st[4]
     g = num[3]
@@ -193,7 +200,6 @@ def _apply_deck(m, d, num):
     inertia = _f64p(_field(m, OM_INERTIA))
     qvel = _f64p(_field(d, OD_QVEL))
     xipos = _f64p(_field(d, OD_XIPOS))
-    ximat = _f64p(_field(d, OD_XIMAT))
     subcom = _f64p(_field(d, OD_SUBCOM))
     cdof = _f64p(_field(d, OD_CDOF))
     qfrc = _f64p(_field(d, OD_QFRC))
@@ -234,10 +240,7 @@ def _apply_deck(m, d, num):
         # world inertia I = R diag(i) Rᵀ
         R = carray(_f64p(_field(d, OD_XIMAT) + 72 * b), (9,))
         i0, i1, i2 = inertia[3 * b], inertia[3 * b + 1], inertia[3 * b + 2]
-        I = np.empty(9)
-        for r in range(3):
-            for q in range(3):
-                I[3 * r + q] = R[3 * r] * i0 * R[3 * q] + R[3 * r + 1] * i1 * R[3 * q + 1] + R[3 * r + 2] * i2 * R[3 * q + 2]
+        I = _world_inertia(R, i0, i1, i2)
         # IΩ, Iω, IΩ̇
         IOx, IOy, IOz = I[1] * omega, I[4] * omega, I[7] * omega
         Iwx = I[0] * wx + I[1] * wy + I[2] * wz
@@ -260,7 +263,6 @@ def _apply_deck(m, d, num):
             qfrc[j] += ((cdof[6 * j + 3] + cx) * fx + (cdof[6 * j + 4] + cy) * fy
                         + (cdof[6 * j + 5] + cz) * fz + a0 * tx + a1 * ty + a2 * tz)
             j = dofpar[j]
-    return nv
 
 
 @njit
@@ -317,6 +319,3 @@ def uninstall():
     mujoco.set_mjcb_passive(None)
     _INSTALLED = False
 
-
-def callback_address():
-    return _callback.address

@@ -24,9 +24,9 @@ ACCURATE = 0.3
 STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
 
 
-def stiffest(model, physics):
-    """(ω_max rad/s, element name, description) of the stiffest element."""
-    meff = physics.effective_masses()
+def stiffest(model, meff):
+    """(ω_max rad/s, element name, description) of the stiffest element; ``meff``: the mass
+    along each element, kg, shape (n_elements,) (``SeatPhysics.effective_masses``)."""
     best = (0.0, None, "")
     for el, me in zip(model.elements, meff):
         if not np.isfinite(me):
@@ -45,9 +45,8 @@ def stiffest(model, physics):
 JUMP_EPS = 1e-6
 
 
-def jump_step(model, physics):
+def jump_step(model, meff):
     """Largest step that resolves every force jump, s (inf without jumps)."""
-    meff = physics.effective_masses()
     h = math.inf
     for el, me in zip(model.elements, meff):
         fj = getattr(el.module, "force_jump", None)
@@ -61,8 +60,9 @@ def jump_step(model, physics):
 
 def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=math.inf):
     """Return (dt s, ω_max rad/s, element name).  Raises InputError for an unstable ``dt``."""
-    w, name, why = stiffest(model, physics)
-    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0, jump_step(model, physics))
+    meff = physics.effective_masses()
+    w, name, why = stiffest(model, meff)
+    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0, jump_step(model, meff))
     if dt is None:
         return auto, w, name
     if not (np.isfinite(dt) and dt > 0):

@@ -55,5 +55,5 @@ def plot(curves, path):
     axes[0].legend()
     fig.suptitle(f"half-sine {curves['peak_g']:g} g, {curves['duration_ms']:g} ms")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=110, format="png")  # explicit: atomic writes use a temporary suffix
     plt.close(fig)

@@ -1,9 +1,7 @@
 """Command-line interface: the issue's exact commands and keys, and bad input (exit 2)."""
 import json
-import math
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -1,6 +1,5 @@
 """A recording read back from the .rrd file holds exactly the simulated arrays."""
 import numpy as np
-import pyarrow  # noqa: F401  (rerun's record batches)
 from rerun.chunk import RrdReader
 
 from sms_mj import G

@@ -303,6 +303,4 @@ def max_stiffness(p0, A0, stroke, L_pr, L_br, gamma, delta, k_stop, delta_stop, 
     ls = min_stroke_fraction * stroke
     kg = gamma * p0 * A0 * (stroke / ls) ** gamma / ls
     k = max(k_stop, kg)
-    if k_series > 0:
-        k = min(k, k_series) if k_series < k else k
-    return k
+    return min(k, k_series) if k_series > 0 else k

@@ -119,8 +119,7 @@ class SeatModel:
     def spec(self, *, deck: _deck.DeckExcitation | None = None, dt=1e-3, integrator="RK4"):
         spec = mujoco.MjSpec()
         spec.modelname = self.name
-        block = (deck or _deck.DeckExcitation()).pack().copy()
-        block[2] = 1.0  # gravity (and any deck motion) applied by the callback
+        block = (deck or _deck.DeckExcitation()).pack()
         spec.add_numeric(name="sms_mj", data=block.tolist())
         spec.nuser_tendon = NUSER_TENDON
         spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE

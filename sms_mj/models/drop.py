@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 
 from .. import G
-from ..elements._common import require, require_finite
+from ..elements._common import require
 from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(m1=500.0, m2=40.0, m3=100.0, f_suspension_hz=2.0, zeta=0.5, f_occupant_hz=8.4,

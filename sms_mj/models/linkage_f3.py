@@ -16,7 +16,7 @@ import math
 
 import mujoco
 
-from ..elements._common import require, require_finite
+from ..elements._common import require
 from .base import HINGE, CAPSULE, SPHERE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(L_AB=100.0, L_BC=200.0, k=1500.0, L0=275.0, L_min=1.0, L_max=281.0, factor=2.0,
