@@ -204,7 +204,7 @@ class DeckExcitation:
                     block[HEADER + (1 + c) * n: HEADER + (2 + c) * n] = v
             pa = block[HEADER + 3 * n: HEADER + 4 * n]
             h = np.diff(t)
-            rate = np.concatenate([[0.0], np.cumsum(0.5 * h * (pa[:-1] + pa[1:]))])
+            rate = _cumtrapz(t, pa)
             # exact angle of the piecewise-linear pitch acceleration
             dang = rate[:-1] * h + h * h * (pa[:-1] / 3.0 + pa[1:] / 6.0)
             ang = np.concatenate([[0.0], np.cumsum(dang)])
@@ -223,13 +223,18 @@ def _channel_peak(v, t):
     return float(np.max(np.abs(v)))
 
 
+def _cumtrapz(t, v):
+    """∫ v dt from t[0] at every sample, exact for the piecewise-linear interpolant; shape (n,)."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t) * (v[:-1] + v[1:]))])
+
+
 def _integral(v, tgrid, t):
     if v is None:
         return np.zeros_like(t)
     if isinstance(v, HalfSine):
         tau = np.clip(t - v.start, 0.0, v.duration)
         return v.peak * v.duration / math.pi * (1.0 - np.cos(math.pi * tau / v.duration))
-    cum = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(tgrid) * (v[:-1] + v[1:]))])
+    cum = _cumtrapz(tgrid, v)
     vi = np.interp(t, tgrid, v, left=0.0, right=0.0)
     k = np.clip(np.searchsorted(tgrid, t, side="right") - 1, 0, tgrid.size - 1)
     part = cum[k] + 0.5 * (t - tgrid[k]) * (v[k] + vi)
