@@ -114,6 +114,8 @@ def cmd_simulate(a):
                    lowpass_hz=a.lowpass_hz)
     s = dict(res.summary)
     s["model"] = model.name
+    if a.metrics:
+        s["metrics"] = _simulation_metrics(a, res)
     if a.out:
         cols = [res.t, res.deck["ax"], res.deck["az"], res.deck["pitch_acc"], res.seat_acc[:, 0], res.seat_acc[:, 2]]
         header = ["t", "deck_ax", "deck_az", "deck_pitch_acc", "seat_ax", "seat_az"]
@@ -138,6 +140,20 @@ def cmd_simulate(a):
     if "theta_start_deg" in s:
         text += f", θ {s['theta_start_deg']:.3f}° → {s['theta_end_deg']:.3f}°"
     _emit(a, s, text)
+
+
+def _simulation_metrics(a, res):
+    from .injury.records import SeatRecord
+    from .injury.report import seat_metrics
+    from .injury.shock import find_impacts
+
+    exposure = _exposure(a)
+    rec = SeatRecord(res.t, {"ax": res.seat_acc[:, 0], "az": res.seat_acc[:, 2]}, label="simulated seat")
+    windows = find_impacts(rec.get("az"), rec.fs)
+    deck_az = res.deck["az"]
+    m, _ = seat_metrics(rec, exposure, iso2631_5=a.iso2631_5, windows=windows, deck_peak=float(deck_az.max()),
+                        deck_impact_peaks=[float(deck_az[i0:i1].max()) for i0, i1 in windows])
+    return m
 
 
 def _tendon_points(model, res):
@@ -210,6 +226,62 @@ def cmd_modes(a):
                   f"FFT {['%.4g' % f for f in nf['fft_hz'][:3]]} Hz")
 
 
+def _exposure_args(p):
+    g = p.add_argument_group("exposure (ISO 2631-5, EU directive); defaults: the chapter-5 case study")
+    g.add_argument("--age", type=float, default=24.0, help="age at first exposure, years (default 24)")
+    g.add_argument("--sex", choices=("male", "female"), default="male", help="default male")
+    g.add_argument("--hours-per-day", type=float, default=0.5, help="daily exposure, h (default 0.5)")
+    g.add_argument("--days-per-year", type=float, default=30.0, help="exposure days per year (default 30)")
+    g.add_argument("--years", type=float, default=2, help="years of exposure (default 2)")
+    g.add_argument("--iso2631-5", dest="iso2631_5", choices=("2004", "2018"), default="2004",
+                   help="ISO 2631-5 edition (default 2004, with the modified age/sex method)")
+
+
+def _exposure(a):
+    from .injury import Exposure
+
+    return Exposure(age=a.age, sex=a.sex, hours_per_day=a.hours_per_day, days_per_year=a.days_per_year,
+                    years=a.years)
+
+
+def _impact_spans(text):
+    spans = []
+    for part in text.split(","):
+        try:
+            t0, t1 = (float(v) for v in part.split(":"))
+        except ValueError:
+            raise InputError(f"--impacts {text!r}: each window is start:end in s, comma-separated "
+                             f"(bad part {part!r})") from None
+        spans.append((t0, t1))
+    return spans
+
+
+def cmd_metrics(a):
+    from .injury.records import read_seat_record
+    from .injury.report import seat_metrics, summary_text
+    from .injury.shock import find_impacts, windows_from_times
+    from .io import write_csv, write_json
+
+    exposure = _exposure(a)
+    rec = read_seat_record(a.record, units=a.units, accelerometer=a.accelerometer)
+    windows = (windows_from_times(rec.t, _impact_spans(a.impacts)) if a.impacts
+               else find_impacts(rec.get("az"), rec.fs))
+    deck_peak = deck_peaks = None
+    if a.deck:
+        deck = read_seat_record(a.deck, units=a.units, accelerometer=a.accelerometer)
+        dz = np.interp(rec.t, deck.t, deck.get("az"))
+        deck_peak = float(dz.max())
+        deck_peaks = [float(dz[i0:i1].max()) for i0, i1 in windows]
+    m, (tl, lum) = seat_metrics(rec, exposure, iso2631_5=a.iso2631_5, windows=windows,
+                                deck_peak=deck_peak, deck_impact_peaks=deck_peaks)
+    if a.lumbar_out:
+        z = np.zeros_like(tl)
+        write_csv(a.lumbar_out, ["t", "alx", "aly", "alz"], [tl, lum.get("alx", z), lum.get("aly", z), lum["alz"]])
+    if a.out:
+        write_json(a.out / "metrics.json", m)
+    _emit(a, m, summary_text(m))
+
+
 def parser():
     p = argparse.ArgumentParser(prog="sms-mj", description="Shock-mitigating seat simulation on a moving deck")
     p.add_argument("--version", action="version", version=f"sms-mj {__version__}")
@@ -230,8 +302,24 @@ def parser():
     s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
     s.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass of accelerations, Hz")
     s.add_argument("--rerun", nargs="?", const="", help="write a rerun recording (default logs/<model>.rrd)")
+    s.add_argument("--metrics", action="store_true",
+                   help="add the injury and exposure metrics of the seat acceleration (key 'metrics')")
+    _exposure_args(s)
     _common(s)
     s.set_defaults(func=cmd_simulate)
+
+    me = sub.add_parser("metrics", help="injury and exposure metrics of a seat acceleration record")
+    me.add_argument("--record", type=Path, required=True,
+                    help="CSV: t [s] and any of ax, ay, az (m/s², kinematic: 0 at rest)")
+    me.add_argument("--units", choices=("si", "g"), default="si", help="units of ax, ay, az in --record")
+    me.add_argument("--accelerometer", action="store_true",
+                    help="the record is raw specific force (+1 g at rest on z); g is subtracted from az")
+    me.add_argument("--deck", type=Path, help="deck record (same format) for transmissibility factors")
+    me.add_argument("--impacts", help="impact windows 't0:t1,t0:t1' in s (default: found from az)")
+    me.add_argument("--lumbar-out", type=Path, help="CSV of the lumbar responses at 160 Hz: t, alx, aly, alz")
+    _exposure_args(me)
+    _common(me)
+    me.set_defaults(func=cmd_metrics)
 
     st = sub.add_parser("static", help="static equilibrium under gravity, preload and a load")
     _model_args(st)

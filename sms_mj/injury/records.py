@@ -1,0 +1,181 @@
+"""Seat-level acceleration records: reading, checking and resampling.
+
+A record is a uniformly sampled time series of seat accelerations in m/s² along the
+seat axes (x forward, y left, z up; the ISO 2631 basicentric axes of a seated person
+facing forward).  *Kinematic* acceleration is the convention: 0 at rest, −g in free
+fall.  A raw accelerometer measures specific force (+g at rest on the z axis); such
+records are converted on reading by subtracting g from z.
+"""
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+from scipy import signal
+
+from .. import G
+from ..errors import InputError
+
+AXES = ("ax", "ay", "az")
+
+# A record is uniform when every step is within this fraction of the median step.
+_UNIFORM_TOL = 1e-3
+
+
+@dataclass
+class SeatRecord:
+    """Uniformly sampled seat acceleration.
+
+    t: (n,) s, strictly increasing, uniform.  channels: name → (n,) m/s², any of
+    ``ax``, ``ay``, ``az`` (kinematic: 0 at rest).  label: for messages.
+    """
+
+    t: np.ndarray
+    channels: dict = field(default_factory=dict)
+    label: str = "record"
+
+    def __post_init__(self):
+        self.t = np.asarray(self.t, dtype=float)
+        self.channels = {k: np.asarray(v, dtype=float) for k, v in self.channels.items()}
+        check_record(self.t, self.channels, self.label)
+
+    @property
+    def fs(self) -> float:
+        """Sampling rate, Hz."""
+        return (len(self.t) - 1) / (self.t[-1] - self.t[0])
+
+    @property
+    def dt(self) -> float:
+        """Sampling interval, s."""
+        return 1.0 / self.fs
+
+    @property
+    def duration(self) -> float:
+        """Measured duration t_m = n·dt, s (each sample stands for one interval)."""
+        return len(self.t) * self.dt
+
+    def get(self, axis):
+        """Channel ``axis`` (m/s²), or zeros when the record does not hold it."""
+        return self.channels.get(axis, np.zeros_like(self.t))
+
+
+def check_record(t, channels, label="record"):
+    """Raise :class:`InputError` for NaN/inf, non-monotonic time, gaps or unknown channels.
+
+    t: (n,) s.  channels: name → (n,) m/s².
+    """
+    if t.ndim != 1 or len(t) < 2:
+        raise InputError(f"{label}: needs at least two samples in a 1-D time column")
+    unknown = [k for k in channels if k not in AXES]
+    if unknown:
+        raise InputError(f"{label}: unknown channel {unknown[0]!r}; accepted {', '.join(AXES)}")
+    if not channels:
+        raise InputError(f"{label}: no acceleration channel; give any of {', '.join(AXES)}")
+    for name, v in [("t", t)] + list(channels.items()):
+        if v.shape != t.shape:
+            raise InputError(f"{label}: channel {name} has {v.shape[0]} samples, t has {t.shape[0]}")
+        bad = np.flatnonzero(~np.isfinite(v))
+        if bad.size:
+            raise InputError(f"{label}: channel {name}, sample {bad[0]} (t index) is {v[bad[0]]} (NaN/inf not accepted)")
+    dt = np.diff(t)
+    if np.any(dt <= 0):
+        i = int(np.flatnonzero(dt <= 0)[0])
+        raise InputError(f"{label}: time is not increasing at sample {i + 1} (t = {t[i + 1]!r} after {t[i]!r})")
+    med = float(np.median(dt))
+    off = np.flatnonzero(np.abs(dt - med) > _UNIFORM_TOL * med)
+    if off.size:
+        i = int(off[0])
+        raise InputError(f"{label}: gap or uneven sampling at t = {t[i]:.6g} s (step {dt[i]:.6g} s, "
+                         f"the record's step is {med:.6g} s; uniform sampling within {_UNIFORM_TOL:.0e} required)")
+
+
+def read_seat_record(path, *, units="si", accelerometer=False):
+    """Read a seat record CSV: header ``t`` and any of ``ax``, ``ay``, ``az``.
+
+    Columns of the deck format (``pitch_acc``) and ``seat_``-prefixed names written by
+    ``sms-mj simulate --out`` (``seat_ax``, ``seat_az``) are accepted; others are refused.
+    units: ``"si"`` (m/s²) or ``"g"``.  accelerometer: the record is specific force
+    (+1 g at rest on z); g is subtracted from z.  Returns a :class:`SeatRecord`.
+    """
+    path = Path(path)
+    if units not in ("si", "g"):
+        raise InputError(f"--units {units!r}: accepted 'si' or 'g'")
+    if not path.is_file():
+        raise InputError(f"record {path}: no such file")
+    with path.open(newline="") as fh:
+        rows = [r for r in csv.reader(fh)]
+    if not rows:
+        raise InputError(f"record {path}: empty file (expected a header with t and any of {', '.join(AXES)})")
+    header = [h.strip() for h in rows[0]]
+    if "t" not in header:
+        raise InputError(f"record {path}, line 1: no time column 't'")
+    names = {}
+    for i, h in enumerate(header):
+        key = h[5:] if h.startswith("seat_") else h
+        if key in AXES:
+            if key in names.values():
+                raise InputError(f"record {path}, line 1: two columns for {key}")
+            names[i] = key
+        elif h != "t" and not h.startswith(("deck_", "pitch_acc")) and not _is_simulation_column(h):
+            raise InputError(f"record {path}, line 1: unknown column {h!r}; accepted t, {', '.join(AXES)}")
+    it = header.index("t")
+    t, data = [], {k: [] for k in names.values()}
+    for ln, row in enumerate(rows[1:], start=2):
+        if not row or all(not c.strip() for c in row):
+            continue
+        if len(row) != len(header):
+            raise InputError(f"record {path}, line {ln}: {len(row)} values, the header has {len(header)}")
+        for i in [it] + list(names):
+            try:
+                v = float(row[i])
+            except ValueError:
+                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i]!r} is not a number") from None
+            if not np.isfinite(v):
+                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i].strip()} is not finite")
+            if i == it:
+                if t and v <= t[-1]:
+                    raise InputError(f"record {path}, line {ln}: time {v!r} is not after the previous line's")
+                t.append(v)
+            else:
+                data[names[i]].append(v)
+    scale = G if units == "g" else 1.0
+    channels = {k: np.array(v) * scale for k, v in data.items()}
+    if accelerometer:
+        if "az" not in channels:
+            raise InputError(f"record {path}: --accelerometer needs an az column (specific force, +1 g at rest)")
+        channels["az"] = channels["az"] - G
+    return SeatRecord(np.array(t), channels, label=f"record {path}")
+
+
+def _is_simulation_column(h):
+    # element series and the linkage angle written next to the seat channels
+    return h == "theta" or h.endswith(("_length", "_rate", "_force"))
+
+
+def resample(x, fs_in, fs_out, *, cutoff_hz=None, order=4):
+    """Anti-alias low-pass and resample a uniform series.
+
+    x: (n,) signal sampled at fs_in (Hz).  Returns (m,) at fs_out.  A rational ratio
+    p/q (denominator ≤ 1000) uses polyphase FIR resampling (its filter is the
+    anti-alias filter); otherwise a zero-phase Butterworth at ``cutoff_hz`` (default
+    0.4·fs_out) is followed by cubic interpolation.
+    """
+    if fs_in <= 0 or fs_out <= 0:
+        raise ValueError(f"sampling rates must be positive (got {fs_in}, {fs_out})")
+    ratio = Fraction(fs_out / fs_in).limit_denominator(1000)
+    if abs(float(ratio) - fs_out / fs_in) < 1e-9 * fs_out / fs_in:
+        if ratio == 1:
+            return np.asarray(x, dtype=float).copy()
+        return signal.resample_poly(x, ratio.numerator, ratio.denominator, padtype="line")
+    fc = cutoff_hz or 0.4 * fs_out
+    if fc < 0.5 * fs_in:
+        sos = signal.butter(order, fc, fs=fs_in, output="sos")
+        x = signal.sosfiltfilt(sos, x)
+    from scipy.interpolate import CubicSpline
+
+    t_in = np.arange(len(x)) / fs_in
+    t_out = np.arange(int(np.floor(t_in[-1] * fs_out)) + 1) / fs_out
+    return CubicSpline(t_in, x)(t_out)

@@ -1,0 +1,56 @@
+"""Shock metrics: peaks, transmissibility factor (eq. 2.29) and impact windows."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import signal
+
+from .. import G
+from ..errors import InputError
+
+MIN_SEPARATION_S = 0.5  # impacts of a planing craft come about once per second or slower
+
+
+def find_impacts(az, fs, *, threshold=None, min_separation_s=MIN_SEPARATION_S):
+    """Impact windows of a seat (or deck) record holding several impacts.
+
+    az: (n,) m/s² at fs Hz.  An impact is a local maximum of az above ``threshold``
+    (m/s²; default the larger of 1 g and a quarter of the record's peak) at least
+    ``min_separation_s`` from a larger one.  Each window runs from the midpoint to the
+    previous impact to the midpoint to the next (record ends at the extremes), so each
+    sample belongs to exactly one impact.  Returns a list of (i0, i1) index ranges.
+
+    This is the simple stand-in until the segmentation of section 4.3.1 lands; give
+    windows explicitly where it is not good enough.
+    """
+    peak = float(np.max(az))
+    thr = max(G, 0.25 * peak) if threshold is None else threshold
+    idx, _ = signal.find_peaks(az, height=thr, distance=max(1, int(min_separation_s * fs)))
+    if idx.size == 0:
+        return [(0, len(az))]
+    mids = ((idx[1:] + idx[:-1]) // 2).tolist()
+    bounds = [0] + mids + [len(az)]
+    return list(zip(bounds[:-1], bounds[1:]))
+
+
+def windows_from_times(t, spans, label="--impacts"):
+    """Index windows for (t0, t1) spans in s.  t: (n,) s.  Refuses empty or outside spans."""
+    out = []
+    for t0, t1 in spans:
+        if not t1 > t0:
+            raise InputError(f"{label}: window {t0:g}:{t1:g} s is empty; give start:end with end > start")
+        if t1 < t[0] or t0 > t[-1]:
+            raise InputError(f"{label}: window {t0:g}:{t1:g} s lies outside the record ({t[0]:g}–{t[-1]:g} s)")
+        i0, i1 = np.searchsorted(t, [t0, t1])
+        out.append((int(i0), int(max(i1, i0 + 1))))
+    return out
+
+
+def peak_and_time(a, t):
+    """(max a, time of it).  a: (n,) m/s², t: (n,) s."""
+    i = int(np.argmax(a))
+    return float(a[i]), float(t[i])
+
+
+def transmissibility_factor(seat_peak, deck_peak):
+    """TF = max a_seat / max a_deck (eq. 2.29); None without a positive deck peak."""
+    return float(seat_peak / deck_peak) if deck_peak and deck_peak > 0 else None

@@ -1,0 +1,143 @@
+"""ISO 2631-1 frequency weightings Wk, Wd, Wb, Wf as digital filters.
+
+Analogue definition (ISO 2631-1:1997 Annex A, parameters of ISO 8041):
+
+    W(s) = K · H_h(s) · H_l(s) · H_t(s) · H_s(s)
+    H_h = s² / (s² + ω1 s/Q1 + ω1²)            band limit, high pass, Q1 = 1/√2
+    H_l = ω2² / (s² + ω2 s/Q2 + ω2²)           band limit, low pass,  Q2 = 1/√2
+    H_t = (1 + s/ω3) / (1 + s/(Q4 ω4) + s²/ω4²)  a–v transition (ω3 = ∞: numerator 1)
+    H_s = (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²)   upward step (gain 1 at high f)
+
+Digital realisation: each factor is mapped by the bilinear transform, pre-warped at its
+own corner frequency, into one second-order section; the cascade runs causally (as a
+weighting meter does) at the record's sampling rate.  Its frequency response, not the
+analogue formula, is what the tests compare with the tabulated ISO 2631-1 values.
+
+Near the Nyquist frequency a bilinear section departs from its analogue; so the record
+is first interpolated (polyphase FIR, exact below its own Nyquist frequency) to a
+working rate of at least 20 × the upper band limit f2 (2 kHz for Wk, Wd, Wb), where the
+cascade is within 0.2 dB of the analogue up to f2 and within 1.1 dB at 2·f2.  The
+minimum record rate is 2.5 × f2 (250 Hz for Wk, Wd, Wb); below it the weighting is
+refused, never aliased.  Wb's parameters are the ISO 8041 set (from BS 6841); Wf is the motion
+sickness weighting.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from ..errors import InputError
+
+
+@dataclass(frozen=True)
+class WeightingParameters:
+    """ISO 8041 weighting parameters; frequencies in Hz (math.inf: factor absent)."""
+
+    f1: float
+    f2: float
+    f3: float
+    f4: float
+    q4: float
+    f5: float
+    q5: float
+    f6: float
+    q6: float
+    k: float = 1.0
+
+    @property
+    def min_fs(self) -> float:
+        return 2.5 * self.f2
+
+
+WEIGHTINGS = {
+    # ISO 2631-1:1997 table A.1 / ISO 8041
+    "Wk": WeightingParameters(0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91),
+    "Wd": WeightingParameters(0.4, 100.0, 2.0, 2.0, 0.63, math.inf, 1.0, math.inf, 1.0),
+    "Wb": WeightingParameters(0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.9, 4.0, 0.95, 1.024),
+    "Wf": WeightingParameters(0.08, 0.63, math.inf, 0.25, 0.86, 0.0625, 0.80, 0.1, 0.80),
+}
+
+
+def _factors(p: WeightingParameters):
+    """Analogue factors as (b, a, corner Hz): polynomials in s, highest power first."""
+    w = {n: 2 * math.pi * getattr(p, n) for n in ("f1", "f2", "f3", "f4", "f5", "f6")}
+    q = 1 / math.sqrt(2)
+    out = [
+        ([1.0, 0.0, 0.0], [1.0, w["f1"] / q, w["f1"] ** 2], p.f1),
+        ([w["f2"] ** 2], [1.0, w["f2"] / q, w["f2"] ** 2], p.f2),
+    ]
+    num = [1.0] if math.isinf(p.f3) else [1.0 / w["f3"], 1.0]
+    out.append((num, [1.0 / w["f4"] ** 2, 1.0 / (p.q4 * w["f4"]), 1.0], p.f4))
+    if not math.isinf(p.f5):
+        out.append(([1.0, w["f5"] / p.q5, w["f5"] ** 2], [1.0, w["f6"] / p.q6, w["f6"] ** 2],
+                    math.sqrt(p.f5 * p.f6)))
+    return out
+
+
+def analogue_response(name, f):
+    """|W(j2πf)| of the analogue definition.  f: (m,) Hz → (m,) gain."""
+    p = _params(name)
+    s = 2j * math.pi * np.asarray(f, dtype=float)
+    h = np.full(s.shape, p.k, dtype=complex)
+    for b, a, _ in _factors(p):
+        h *= np.polyval(b, s) / np.polyval(a, s)
+    return np.abs(h)
+
+
+def weighting_sos(name, fs):
+    """Second-order sections (scipy ``sos``, shape (m, 6)) of weighting ``name`` at fs Hz."""
+    p = _params(name)
+    sections = []
+    for b, a, fc in _factors(p):
+        fc = min(fc, 0.45 * fs)
+        bz, az = _bilinear_prewarped(b, a, fs, fc)
+        bz = np.pad(bz, (0, 3 - len(bz)))
+        az = np.pad(az, (0, 3 - len(az)))
+        sections.append(np.concatenate([bz / az[0], az / az[0]]))
+    sos = np.array(sections)
+    sos[0, :3] *= p.k
+    return sos
+
+
+def _bilinear_prewarped(b, a, fs, fc):
+    # bilinear with the frequency axis matched at fc: s = c (z−1)/(z+1), c = 2πfc / tan(πfc/fs)
+    c = 2 * math.pi * fc / math.tan(math.pi * fc / fs)
+    return signal.bilinear(b, a, fs=c / 2)
+
+
+def digital_response(name, fs, f):
+    """|H(e^{j2πf/fs})| of the digital weighting actually applied.  f: (m,) Hz."""
+    _, h = signal.sosfreqz(weighting_sos(name, fs), worN=np.asarray(f, dtype=float), fs=fs)
+    return np.abs(h)
+
+
+def working_rate(name, fs):
+    """(factor U, rate U·fs) at which weighting ``name`` runs for a record at fs Hz."""
+    p = _params(name)
+    if fs < p.min_fs:
+        raise InputError(f"sampling rate {fs:.6g} Hz is below the {p.min_fs:.6g} Hz that weighting {name} "
+                         f"needs (2.5 × its {p.f2:g} Hz band limit); resample the record or use a faster one")
+    up = max(1, math.ceil(20 * p.f2 / fs - 1e-9))
+    return up, up * fs
+
+
+def weight(x, fs, name):
+    """Frequency-weighted acceleration a_w(t) at the working rate.
+
+    x: (n,) m/s² sampled at fs Hz.  Returns (a_w, fs_w): (n·U,) m/s² and the working
+    rate U·fs (Hz), see :func:`working_rate`.
+    """
+    up, fs_w = working_rate(name, fs)
+    if up > 1:
+        x = signal.resample_poly(np.asarray(x, dtype=float), up, 1)
+    return signal.sosfilt(weighting_sos(name, fs_w), x), fs_w
+
+
+def _params(name):
+    try:
+        return WEIGHTINGS[name]
+    except KeyError:
+        raise InputError(f"weighting {name!r}: accepted {', '.join(WEIGHTINGS)}") from None
