@@ -8,7 +8,6 @@ records are converted on reading by subtracting g from z.
 """
 from __future__ import annotations
 
-import csv
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -17,6 +16,7 @@ import numpy as np
 from scipy import signal
 
 from .. import G
+from ..csvio import read_time_table
 from ..errors import InputError
 
 AXES = ("ax", "ay", "az")
@@ -101,58 +101,32 @@ def read_seat_record(path, *, units="si", accelerometer=False):
     (+1 g at rest on z); g is subtracted from z.  Returns a :class:`SeatRecord`.
     """
     path = Path(path)
-    if units not in ("si", "g"):
-        raise InputError(f"--units {units!r}: accepted 'si' or 'g'")
-    if not path.is_file():
-        raise InputError(f"record {path}: no such file")
-    with path.open(newline="") as fh:
-        rows = [r for r in csv.reader(fh)]
-    if not rows:
-        raise InputError(f"record {path}: empty file (expected a header with t and any of {', '.join(AXES)})")
-    header = [h.strip() for h in rows[0]]
-    if "t" not in header:
-        raise InputError(f"record {path}, line 1: no time column 't'")
-    names = {}
-    for i, h in enumerate(header):
+    names, cols = read_time_table(path, units=units, accept=_accept_column, accepted_text=", ".join(AXES))
+    channels = {}
+    for h in names:
         key = h[5:] if h.startswith("seat_") else h
         if key in AXES:
-            if key in names.values():
-                raise InputError(f"record {path}, line 1: two columns for {key}")
-            names[i] = key
-        elif h != "t" and not h.startswith(("deck_", "pitch_acc")) and not _is_simulation_column(h):
-            raise InputError(f"record {path}, line 1: unknown column {h!r}; accepted t, {', '.join(AXES)}")
-    it = header.index("t")
-    t, data = [], {k: [] for k in names.values()}
-    for ln, row in enumerate(rows[1:], start=2):
-        if not row or all(not c.strip() for c in row):
-            continue
-        if len(row) != len(header):
-            raise InputError(f"record {path}, line {ln}: {len(row)} values, the header has {len(header)}")
-        for i in [it] + list(names):
-            try:
-                v = float(row[i])
-            except ValueError:
-                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i]!r} is not a number") from None
-            if not np.isfinite(v):
-                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i].strip()} is not finite")
-            if i == it:
-                if t and v <= t[-1]:
-                    raise InputError(f"record {path}, line {ln}: time {v!r} is not after the previous line's")
-                t.append(v)
-            else:
-                data[names[i]].append(v)
+            if key in channels:
+                raise InputError(f"record {path}, line 1: two columns for {key} ({h} and another)")
+            channels[key] = cols[h]
+    t = cols["t"]
     scale = G if units == "g" else 1.0
-    channels = {k: np.array(v) * scale for k, v in data.items()}
+    channels = {k: v * scale for k, v in channels.items()}
     if accelerometer:
         if "az" not in channels:
             raise InputError(f"record {path}: --accelerometer needs an az column (specific force, +1 g at rest)")
         channels["az"] = channels["az"] - G
-    return SeatRecord(np.array(t), channels, label=f"record {path}")
+    return SeatRecord(t, channels, label=f"record {path}")
 
 
-def _is_simulation_column(h):
-    # element series and the linkage angle written next to the seat channels
-    return h == "theta" or h.endswith(("_length", "_rate", "_force"))
+def _accept_column(h):
+    """Seat axes (plain or ``seat_``-prefixed) are read; deck channels and the element
+    series that ``simulate --out`` writes beside them are skipped; others are refused."""
+    if h in AXES or (h.startswith("seat_") and h[5:] in AXES):
+        return True
+    if h.startswith("deck_") or h in ("pitch_acc", "theta") or h.endswith(("_length", "_rate", "_force")):
+        return False
+    return None
 
 
 def resample(x, fs_in, fs_out, *, cutoff_hz=None, order=4):

@@ -1,0 +1,60 @@
+"""Numeric CSV records with a time column: one reader for deck and seat records."""
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+
+def read_time_table(path, *, accept, accepted_text, units="si"):
+    """Read a CSV with a header line, a time column ``t`` (s) and numeric columns.
+
+    accept(name) → True for the columns to keep, False for known columns to skip, None
+    for unknown ones (refused).  Returns (columns in header order, dict name → (n,) array).
+    Raises :class:`InputError` naming the file, line and column for a missing file,
+    unknown or repeated columns, non-numbers, NaN/inf and non-increasing time.
+    """
+    path = Path(path)
+    if units not in ("si", "g"):
+        raise InputError(f"--units {units!r}: accepted 'si' or 'g'")
+    if not path.is_file():
+        raise InputError(f"record {path}: no such file")
+    with path.open(newline="") as fh:
+        rows = list(csv.reader(fh))
+    if not rows:
+        raise InputError(f"record {path}: empty file (expected a header line with t and any of {accepted_text})")
+    header = [h.strip() for h in rows[0]]
+    if "t" not in header:
+        raise InputError(f"record {path}, line 1: no time column 't'")
+    if len(set(header)) != len(header):
+        raise InputError(f"record {path}, line 1: repeated column in {header}")
+    keep = [i for i, h in enumerate(header) if h == "t" or accept(h)]
+    unknown = [h for h in header if h != "t" and accept(h) is None]
+    if unknown:
+        raise InputError(f"record {path}, line 1: unknown column {unknown[0]!r}; accepted t, {accepted_text}")
+    it = header.index("t")
+    data = []
+    for ln, row in enumerate(rows[1:], start=2):
+        if not row or all(not c.strip() for c in row):
+            continue
+        if len(row) != len(header):
+            raise InputError(f"record {path}, line {ln}: {len(row)} values, the header has {len(header)}")
+        vals = {}
+        for i in keep:
+            try:
+                v = float(row[i])
+            except ValueError:
+                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i]!r} is not a number") from None
+            if not np.isfinite(v):
+                raise InputError(f"record {path}, line {ln}, column {header[i]}: {row[i].strip()} is not finite")
+            vals[i] = v
+        if data and vals[it] <= data[-1][it]:
+            raise InputError(f"record {path}, line {ln}: time {vals[it]!r} is not after the previous line's")
+        data.append(vals)
+    if len(data) < 2:
+        raise InputError(f"record {path}: needs at least two samples")
+    names = [header[i] for i in keep]
+    return names, {header[i]: np.array([d[i] for d in data]) for i in keep}

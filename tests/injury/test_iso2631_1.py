@@ -1,0 +1,77 @@
+"""ISO 2631-1 metrics against closed forms for sinusoids (eq. 3.1–3.7) and the EU
+Directive 2002/44/EC values; weighting gains from ISO 2631-1 table 3."""
+import math
+
+import numpy as np
+import pytest
+
+from sms_mj.errors import InputError
+from sms_mj.injury import iso2631_1
+from sms_mj.injury.records import SeatRecord
+
+WK_5HZ, WD_2HZ = 1.039, 0.890  # ISO 2631-1 table 3 (× 1000 printed)
+
+
+def sine_record(fs=1000.0, T=60.0, f=5.0, amp=1.0, axis="az"):
+    t = np.arange(0, T, 1 / fs)
+    return SeatRecord(t, {axis: amp * np.sin(2 * np.pi * f * t)})
+
+
+def test_sine_rms_vdv_mtvv_crest():
+    """Weighted sine A_w sin ωt: a_w = A_w/√2, VDV = A_w (3T/8)^¼ (∫ sin⁴ = 3T/8),
+    MTVV = a_w, CF = √2, VDV/(a_w T^¼) = √2 (3/8)^¼ (eq. 3.7)."""
+    amp, T = 2.0, 60.0
+    rec = sine_record(T=T, amp=amp)
+    m = iso2631_1.axis_metrics(rec.channels["az"], rec.fs, "Wk")
+    aw_amp = amp * WK_5HZ
+    assert m["aw"] == pytest.approx(aw_amp / math.sqrt(2), rel=0.015)
+    assert m["vdv"] == pytest.approx(aw_amp * (3 * T / 8) ** 0.25, rel=0.015)
+    assert m["mtvv"] == pytest.approx(aw_amp / math.sqrt(2), rel=0.02)
+    assert m["vdv_ratio"] == pytest.approx(math.sqrt(2) * 0.375 ** 0.25, rel=0.01)
+    assert m["mtvv_ratio"] == pytest.approx(1.0, rel=0.02)
+    assert not m["additional_methods_needed"]
+
+
+def test_crest_factor_of_smoothly_started_sine():
+    """An abrupt start excites the 0.4 Hz band limit (a real overshoot), so the sine is
+    faded in over Tr = 4 s with a raised cosine: max = A_w, mean square =
+    (A_w²/2)(T − Tr + 3Tr/8)/T, so CF = √2 / √((T − 5Tr/8)/T)."""
+    fs, T, tr, f = 1000.0, 60.0, 4.0, 5.0
+    t = np.arange(0, T, 1 / fs)
+    env = np.where(t < tr, 0.5 * (1 - np.cos(np.pi * t / tr)), 1.0)
+    m = iso2631_1.axis_metrics(env * np.sin(2 * np.pi * f * t), fs, "Wk")
+    assert m["crest_factor"] == pytest.approx(math.sqrt(2) / math.sqrt((T - 5 * tr / 8) / T), rel=0.01)
+
+
+def test_shock_flags_additional_methods():
+    """One short shock in quiet: crest factor > 9, so the basic method is not sufficient."""
+    fs = 1000.0
+    t = np.arange(0, 30, 1 / fs)
+    a = np.where((t > 10) & (t < 10.05), 30 * np.sin(np.pi * (t - 10) / 0.05), 0.0) + 0.05 * np.sin(2 * np.pi * 5 * t)
+    m = iso2631_1.axis_metrics(a, fs, "Wk")
+    assert m["crest_factor"] > 9 and m["additional_methods_needed"]
+
+
+def test_a8_and_eu_values():
+    """A(8) = max_k k a_w √(T/8 h); Directive: action 0.5, limit 1.15 m/s²; x uses k = 1.4."""
+    fs, T = 1000.0, 60.0
+    t = np.arange(0, T, 1 / fs)
+    amp_x = 0.6 / (WD_2HZ / math.sqrt(2)) / 1.4  # 1.4·a_wx = 0.6 m/s²
+    rec = SeatRecord(t, {"ax": amp_x * np.sin(2 * np.pi * 2 * t), "az": 0.1 * np.sin(2 * np.pi * 5 * t)})
+    h = iso2631_1.health_metrics(rec, hours_per_day=8.0)
+    assert h["a8"] == pytest.approx(0.6, rel=0.015)
+    assert h["eu_action_exceeded"] and not h["eu"]["a8_limit"]
+    assert h["av"] == pytest.approx(math.hypot(1.4 * h["x"]["aw"], h["z"]["aw"]), rel=1e-12)
+    h2 = iso2631_1.health_metrics(rec, hours_per_day=2.0)
+    assert h2["a8"] == pytest.approx(0.6 * 0.5, rel=0.015)
+    # daily VDV scales with (T_exp/T_meas)^¼
+    assert h2["vdv_daily"] == pytest.approx(1.4 * h2["x"]["vdv"] * (7200 / T) ** 0.25, rel=1e-9)
+    assert h2["eu_action_exceeded"] == (h2["a8"] > 0.5 or h2["vdv_daily"] > 9.1)
+
+
+def test_short_record_refused():
+    rec = sine_record(T=0.5)
+    with pytest.raises(InputError, match="MTVV need at least"):
+        iso2631_1.health_metrics(rec, hours_per_day=1.0)
+    with pytest.raises(InputError, match="--hours-per-day"):
+        iso2631_1.health_metrics(sine_record(T=2), hours_per_day=25)

@@ -1,0 +1,64 @@
+"""Seat records: reading and refusing bad input with a message naming file, line, column."""
+import numpy as np
+import pytest
+
+from sms_mj import G
+from sms_mj.errors import InputError
+from sms_mj.injury.records import SeatRecord, read_seat_record, resample
+
+
+def write(tmp_path, text, name="r.csv"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_read_units_and_accelerometer(tmp_path):
+    p = write(tmp_path, "t,ax,az\n0,0.1,1\n0.001,0.2,2\n0.002,0.3,1\n")
+    r = read_seat_record(p, units="g")
+    assert r.channels["az"] == pytest.approx(np.array([1, 2, 1]) * G)
+    r = read_seat_record(p, units="g", accelerometer=True)
+    assert r.channels["az"] == pytest.approx(np.array([0, 1, 0]) * G)
+    assert r.fs == pytest.approx(1000.0)
+
+
+def test_simulate_output_columns_accepted(tmp_path):
+    p = write(tmp_path, "t,deck_ax,deck_az,deck_pitch_acc,seat_ax,seat_az,spring_length\n0,0,0,0,1,2,0.3\n0.01,0,0,0,1,3,0.3\n")
+    r = read_seat_record(p)
+    assert set(r.channels) == {"ax", "az"} and r.channels["az"][1] == 3
+
+
+@pytest.mark.parametrize("text,match", [
+    ("t,az\n0,1\n0.001,nan\n", "line 3, column az.*not finite"),
+    ("t,az\n0,1\n0.001,x\n", "line 3, column az: 'x' is not a number"),
+    ("t,az\n0,1\n0.002,1\n0.001,1\n", "line 4: time 0.001 is not after"),
+    ("t,az\n0,1\n0.001,1\n0.002,1\n0.010,1\n0.011,1\n", "gap or uneven sampling at t = 0.002"),
+    ("t,az,foo\n0,1,1\n", "unknown column 'foo'"),
+    ("az\n1\n", "no time column"),
+])
+def test_bad_records_refused(tmp_path, text, match):
+    with pytest.raises(InputError, match=match):
+        read_seat_record(write(tmp_path, text))
+
+
+def test_record_object_checks():
+    with pytest.raises(InputError, match="no acceleration channel"):
+        SeatRecord(np.arange(3.0), {})
+    with pytest.raises(InputError, match="NaN/inf"):
+        SeatRecord(np.arange(3.0), {"az": np.array([0, np.inf, 0])})
+
+
+def test_resample_keeps_band_and_rejects_alias():
+    """160 Hz resampling: a 5 Hz tone passes unchanged, a 300 Hz tone (would alias to
+    20 Hz) is removed by the anti-alias filter."""
+    fs = 1000.0
+    t = np.arange(0, 4, 1 / fs)
+    y = resample(np.sin(2 * np.pi * 5 * t), fs, 160.0)
+    t2 = np.arange(len(y)) / 160.0
+    m = (t2 > 0.5) & (t2 < 3.5)
+    assert np.max(np.abs(y[m] - np.sin(2 * np.pi * 5 * t2[m]))) < 2e-3
+    z = resample(np.sin(2 * np.pi * 300 * t), fs, 160.0)
+    assert np.max(np.abs(z[m])) < 1e-2
+    # an irrational ratio takes the Butterworth + spline path
+    w = resample(np.sin(2 * np.pi * 5 * t), fs * np.sqrt(2) / 1.4142, 160.0)
+    assert len(w) > 600

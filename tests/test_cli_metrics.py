@@ -1,0 +1,137 @@
+"""`sms-mj metrics` and `simulate --metrics`: the issue's keys, bad input (exit 2, nothing
+written) and independence from MuJoCo."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from sms_mj import G
+from sms_mj.cli import main
+
+KEYS = ("peak_g", "dri", "cdrr", "irc", "iso2631_1", "iso2631_5")
+
+
+def three_impacts(tmp_path, fs=1000.0, name="seat.csv", units="g"):
+    t = np.arange(0, 9, 1 / fs)
+    az = np.zeros_like(t)
+    for t0, pk, d in ((1.0, 6.0, 0.08), (4.0, 3.0, 0.12), (7.0, 4.5, 0.1)):
+        m = (t >= t0) & (t <= t0 + d)
+        az[m] = pk * np.sin(np.pi * (t[m] - t0) / d)
+    ax = 0.3 * np.gradient(az, t) / 50
+    scale = 1.0 if units == "g" else G
+    p = tmp_path / name
+    p.write_text("t,ax,az\n" + "\n".join(f"{a:.6f},{b * scale:.9g},{c * scale:.9g}" for a, b, c in zip(t, ax, az)))
+    return p
+
+
+def run(argv, capsys):
+    rc = main(argv)
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_metrics_json_keys(tmp_path, capsys):
+    p = three_impacts(tmp_path)
+    lum = tmp_path / "lumbar.csv"
+    rc, out, _ = run(["metrics", "--record", str(p), "--units", "g", "--json", "--lumbar-out", str(lum)], capsys)
+    assert rc == 0
+    m = json.loads(out)
+    for k in KEYS:
+        assert k in m
+    assert m["peak_g"] == pytest.approx(6.0, rel=1e-4)
+    assert len(m["dri"]["per_impact"]) == 3 and m["dri"]["max"] == pytest.approx(max(m["dri"]["per_impact"]))
+    assert set(m["irc"]) >= {"value", "risk_level"}
+    for ax in ("x", "z"):
+        assert {"aw", "crest_factor", "mtvv", "vdv"} <= set(m["iso2631_1"][ax])
+    for k in ("a8", "eu_action_exceeded", "eu_limit_exceeded"):
+        assert k in m["iso2631_1"]
+    for k in ("Dz", "Dx", "Dy", "Se_MPa", "Sed_MPa", "R", "risk_band", "R_modified", "probability_modified",
+              "probability_modified_bounds"):
+        assert k in m["iso2631_5"]
+    header = lum.read_text().splitlines()[0]
+    assert header == "t,alx,aly,alz"
+    t = np.loadtxt(lum, delimiter=",", skiprows=1)[:, 0]
+    assert np.diff(t) == pytest.approx(1 / 160.0)
+
+
+def test_metrics_units_and_windows(tmp_path, capsys):
+    """SI and g records give the same numbers; explicit windows give one DRI each."""
+    a = json.loads(run(["metrics", "--record", str(three_impacts(tmp_path)), "--units", "g", "--json"], capsys)[1])
+    b = json.loads(run(["metrics", "--record", str(three_impacts(tmp_path, name="si.csv", units="si")), "--json"],
+                       capsys)[1])
+    assert a["dri"]["max"] == pytest.approx(b["dri"]["max"], rel=1e-6)
+    assert a["iso2631_5"]["R"] == pytest.approx(b["iso2631_5"]["R"], rel=1e-6)
+    c = json.loads(run(["metrics", "--record", str(three_impacts(tmp_path)), "--units", "g", "--json",
+                        "--impacts", "0:3,3:9"], capsys)[1])
+    assert len(c["dri"]["per_impact"]) == 2
+    assert c["dri"]["per_impact"][0] == pytest.approx(a["dri"]["per_impact"][0], rel=1e-9)
+
+
+def test_metrics_2018_and_female(tmp_path, capsys):
+    p = str(three_impacts(tmp_path))
+    m = json.loads(run(["metrics", "--record", p, "--units", "g", "--json", "--iso2631-5", "2018",
+                        "--sex", "female"], capsys)[1])
+    assert m["iso2631_5"]["method"] == "ISO 2631-5:2018" and m["iso2631_5"]["Dx"] is None
+    male = json.loads(run(["metrics", "--record", p, "--units", "g", "--json"], capsys)[1])
+    fem = json.loads(run(["metrics", "--record", p, "--units", "g", "--json", "--sex", "female"], capsys)[1])
+    # same stress, weaker strength model for women (table 3.6): lower R, higher probability
+    assert fem["iso2631_5"]["Sed_MPa"] == pytest.approx(male["iso2631_5"]["Sed_MPa"])
+    assert fem["iso2631_5"]["R_modified"] < male["iso2631_5"]["R_modified"]
+    assert fem["iso2631_5"]["probability_modified"] > male["iso2631_5"]["probability_modified"]
+
+
+@pytest.mark.parametrize("extra,match", [
+    (["--sex", "other"], "invalid choice"),
+    (["--age", "95", "--years", "10"], "no longer exceeds"),
+    (["--days-per-year", "400"], "--days-per-year"),
+    (["--impacts", "5:2"], "is empty"),
+    (["--impacts", "a-b"], "start:end"),
+])
+def test_metrics_bad_input(tmp_path, capsys, extra, match):
+    p = three_impacts(tmp_path)
+    lum = tmp_path / "lum.csv"
+    try:
+        rc = main(["metrics", "--record", str(p), "--units", "g", "--json", "--lumbar-out", str(lum)] + extra)
+    except SystemExit as e:  # argparse's own refusal
+        rc = e.code
+    err = capsys.readouterr().err
+    assert rc == 2 and match in err
+    assert not lum.exists() and not list(tmp_path.glob(".*tmp*"))
+
+
+def test_metrics_low_rate_and_short_record(tmp_path, capsys):
+    slow = tmp_path / "slow.csv"
+    t = np.arange(0, 5, 1 / 200.0)
+    slow.write_text("t,az\n" + "\n".join(f"{v},{0.0}" for v in t))
+    rc, _, err = run(["metrics", "--record", str(slow)], capsys)
+    assert rc == 2 and "below the 250 Hz" in err
+    short = tmp_path / "short.csv"
+    t = np.arange(0, 0.5, 1 / 1000.0)
+    short.write_text("t,az\n" + "\n".join(f"{v},{np.sin(20 * v)}" for v in t))
+    rc, _, err = run(["metrics", "--record", str(short)], capsys)
+    assert rc == 2 and "MTVV need at least" in err
+
+
+def test_simulate_with_metrics(capsys):
+    rc, out, _ = run("simulate --model sdof --fn-hz 2 --zeta 1 --pulse half-sine --peak-g 4 --duration-ms 200 "
+                     "--json --metrics".split(), capsys)
+    s = json.loads(out)
+    assert rc == 0 and "metrics" in s
+    m = s["metrics"]
+    assert m["peak_g"] == pytest.approx(s["peak_seat_accel_g"], rel=1e-9)
+    assert m["transmissibility"] == pytest.approx(s["transmissibility"], rel=1e-6)
+    for k in KEYS:
+        assert k in m
+
+
+def test_injury_package_needs_no_mujoco(tmp_path):
+    """The metrics run with `mujoco` made unimportable."""
+    p = three_impacts(tmp_path)
+    code = ("import sys; sys.modules['mujoco'] = None\n"
+            "from sms_mj.cli import main\n"
+            f"sys.exit(main(['metrics', '--record', {str(p)!r}, '--units', 'g', '--json']))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "iso2631_5" in json.loads(r.stdout)
