@@ -135,3 +135,19 @@ def test_injury_package_needs_no_mujoco(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "iso2631_5" in json.loads(r.stdout)
+
+
+def test_metrics_transmissibility_from_deck(tmp_path, capsys):
+    """TF (eq. 2.29) per impact = seat peak / deck peak in the same window."""
+    seat = three_impacts(tmp_path)
+    fs = 1000.0
+    t = np.arange(0, 9, 1 / fs)
+    deck = np.zeros_like(t)
+    for t0, pk, d in ((1.0, 4.0, 0.08), (4.0, 2.0, 0.12), (7.0, 3.0, 0.1)):
+        m = (t >= t0) & (t <= t0 + d)
+        deck[m] = pk * np.sin(np.pi * (t[m] - t0) / d)
+    p = tmp_path / "deck.csv"
+    p.write_text("t,az\n" + "\n".join(f"{a:.6f},{b:.9g}" for a, b in zip(t, deck)))
+    m = json.loads(run(["metrics", "--record", str(seat), "--deck", str(p), "--units", "g", "--json"], capsys)[1])
+    assert m["transmissibility"] == pytest.approx(6.0 / 4.0, rel=1e-4)
+    assert [i["transmissibility"] for i in m["impacts"]] == pytest.approx([1.5, 1.5, 1.5], rel=1e-4)

@@ -190,10 +190,11 @@ def peaks(x, *, positive_only):
     sgn = np.sign(x)
     if positive_only:
         sgn = np.where(sgn > 0, 1.0, 0.0)
-    edges = np.flatnonzero(np.diff(sgn) != 0) + 1
-    starts = np.concatenate([[0], edges])
-    runs = np.split(np.abs(x), edges)
-    return np.array([r.max() for r, s0 in zip(runs, starts) if sgn[s0] != 0])
+    starts = np.concatenate([[0], np.flatnonzero(np.diff(sgn) != 0) + 1]) if x.size else np.zeros(0, int)
+    if not starts.size:
+        return np.zeros(0)
+    run_max = np.maximum.reduceat(np.abs(x), starts)
+    return run_max[sgn[starts] != 0]
 
 
 def acceleration_dose(pk, *, factor=1.0):
