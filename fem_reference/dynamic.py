@@ -1,0 +1,246 @@
+"""Dynamic analysis: M q̈ + f_int(q) + f_d(q, q̇) = P + G with prescribed (deck) dofs.
+
+Partition into free (f) and prescribed (p) dofs; q_p(t), q̇_p(t), q̈_p(t) come from the
+deck motion (zero for plain supports).  On the free dofs
+
+    M_ff q̈_f = P_f + G_f − f_int,f(q) − f_d,f(q, q̇) − M_fp q̈_p(t).
+
+Two integrators:
+
+* ``radau`` / ``bdf``: scipy's stiff implicit methods (the counterparts of MATLAB's ode15s,
+  appendix F.2) on y = (q_f, q̇_f) with the analytic Jacobian
+  [[0, I], [−M_ff⁻¹ (K_T + ∂f_d/∂q)_ff, −M_ff⁻¹ (∂f_d/∂q̇)_ff]]; every free dof needs mass.
+* ``hht`` (α ∈ [−1/3, 0], β = (1 − α)²/4, γ = ½ − α) and ``newmark`` (α = 0, average
+  acceleration): fixed step, Newton on q_{n+1} with the consistent tangent
+  M/(βh²) + (1 + α)(K_T + ∂f_d/∂q + γ/(βh) ∂f_d/∂q̇).  Massless dofs are allowed.
+
+The loads P are applied as a step at t = 0; the start is the static equilibrium under
+gravity (``start = "static"``) or the undeformed state.  Outputs may be low-passed with a
+zero-phase Butterworth filter (appendix F.2).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import linalg, signal
+from scipy.integrate import solve_ivp
+
+from .errors import ConvergenceError, StructureError
+from .static import model_with_loads, solve as solve_static
+
+
+@dataclass
+class DynamicResult:
+    """t (nt,) s; q, qd, qdd (nt, ndof) in m, m/s, m/s² (rad for θ); lengths/forces: element
+    name → (nt,) m / N; stats of the integrator."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    lengths: dict = field(default_factory=dict)
+    forces: dict = field(default_factory=dict)
+    stats: dict = field(default_factory=dict)
+
+
+class _Prescribed:
+    """q_p, q̇_p, q̈_p on the fixed dofs (deck nodes follow the deck, others stay at 0)."""
+
+    def __init__(self, model, motion):
+        self.model, self.motion = model, motion
+        s = model.structure
+        self.nodes = s.excitation["nodes"] if (motion is not None and s.excitation) else np.zeros(0, int)
+
+    def __call__(self, t):
+        m = self.model
+        q = np.zeros(m.ndof)
+        v = np.zeros(m.ndof)
+        a = np.zeros(m.ndof)
+        if self.nodes.size:
+            d, vel, acc, th, om, al = self.motion.node_motion(np.array([t]), m.X0[self.nodes])
+            for k, j in enumerate(self.nodes):
+                q[3 * j:3 * j + 2], v[3 * j:3 * j + 2], a[3 * j:3 * j + 2] = d[0, k], vel[0, k], acc[0, k]
+                if m.fixed_mask[3 * j + 2] and j not in m.inactive_theta:
+                    q[3 * j + 2], v[3 * j + 2], a[3 * j + 2] = th[0], om[0], al[0]
+        return q, v, a
+
+
+def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.05, rtol=1e-8, atol=1e-10,
+             start="static", lowpass_hz=None, q0=None):
+    """Integrate the equations of motion.  Returns :class:`DynamicResult`."""
+    f, p = model.free, model.fixed
+    presc = _Prescribed(model, motion)
+    if q0 is None:
+        q0 = np.zeros(model.ndof)
+        if start == "static":
+            st = solve_static(model_with_loads(model, P=np.zeros(model.ndof)), control="load", steps=10)
+            if not st.converged:
+                raise ConvergenceError(f"{model.structure.path}: no static equilibrium under gravity to start from "
+                                       f"({st.message})")
+            q0 = st.q
+    qd0 = np.zeros(model.ndof)
+    M = model.M
+    Mff, Mfp = M[np.ix_(f, f)], M[np.ix_(f, p)]
+    fext = model.P + model.G
+    nt = int(round(duration / dt)) + 1
+    t_out = np.arange(nt) * dt
+
+    def full(t, qf, vf):
+        qp, vp, ap = presc(t)
+        q = qp.copy()
+        v = vp.copy()
+        q[f], v[f] = qf, vf
+        return q, v, ap
+
+    def accel(t, q, v, ap):
+        fi, K = model.internal(q)
+        fd, Dq, Dv = model.damping(q, v)
+        rhs = fext[f] - fi[f] - fd[f] - Mfp @ ap[p]
+        return rhs, K, Dq, Dv
+
+    if method in ("radau", "bdf"):
+        massless = np.flatnonzero(np.diag(Mff) <= 0)
+        if massless.size:
+            d = f[massless[0]]
+            node = model.structure.node_names[d // 3]
+            raise StructureError(f"{model.structure.path}: dof {('u', 'v', 'theta')[d % 3]} of node {node!r} has no "
+                                 f"mass; method {method!r} needs mass on every free dof (add [[mass]] or rho, "
+                                 "or use method = \"hht\")")
+        lu = linalg.lu_factor(Mff)
+        n = len(f)
+
+        def rhs(t, y):
+            q, v, ap = full(t, y[:n], y[n:])
+            r, *_ = accel(t, q, v, ap)
+            return np.concatenate([y[n:], linalg.lu_solve(lu, r)])
+
+        def jac(t, y):
+            q, v, ap = full(t, y[:n], y[n:])
+            _, K, Dq, Dv = accel(t, q, v, ap)
+            J = np.zeros((2 * n, 2 * n))
+            J[:n, n:] = np.eye(n)
+            J[n:, :n] = -linalg.lu_solve(lu, (K + Dq)[np.ix_(f, f)])
+            J[n:, n:] = -linalg.lu_solve(lu, Dv[np.ix_(f, f)])
+            return J
+
+        y0 = np.concatenate([q0[f], qd0[f]])
+        sol = solve_ivp(rhs, (0.0, t_out[-1]), y0, method="Radau" if method == "radau" else "BDF", t_eval=t_out,
+                        jac=jac, rtol=rtol, atol=atol)
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)):
+            raise ConvergenceError(f"{model.structure.path}: {method} failed at t = {sol.t[-1]:.6g} s ({sol.message})")
+        Q = np.zeros((nt, model.ndof))
+        V = np.zeros_like(Q)
+        A = np.zeros_like(Q)
+        for k, t in enumerate(t_out):
+            q, v, ap = full(t, sol.y[:n, k], sol.y[n:, k])
+            r, *_ = accel(t, q, v, ap)
+            A[k] = ap
+            A[k, f] = linalg.lu_solve(lu, r)
+            Q[k], V[k] = q, v
+        stats = {"nfev": int(sol.nfev), "njev": int(sol.njev), "nlu": int(sol.nlu), "method": method}
+    elif method in ("hht", "newmark"):
+        Q, V, A, stats = _hht(model, presc, q0, qd0, t_out, dt, 0.0 if method == "newmark" else alpha, accel, full)
+    else:
+        raise StructureError(f"[dynamic] method {method!r}: accepted radau, bdf, hht, newmark")
+    res = DynamicResult(t_out, Q, V, A, stats=stats)
+    if lowpass_hz:
+        fs = 1.0 / dt
+        if lowpass_hz >= fs / 2:
+            raise StructureError(f"[dynamic] lowpass_hz {lowpass_hz} must be below the Nyquist frequency {fs / 2:g} Hz")
+        sos = signal.butter(4, lowpass_hz, fs=fs, output="sos")
+        res.q, res.qd, res.qdd = (signal.sosfiltfilt(sos, x, axis=0) for x in (Q, V, A))
+    res.lengths = model.axial_lengths_history(res.q)
+    res.forces = model.axial_forces_history(res.q)
+    return res
+
+
+def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full):
+    f, p = model.free, model.fixed
+    beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
+    M = model.M
+    Mff, Mfp = M[np.ix_(f, f)], M[np.ix_(f, p)]
+    fext = model.P + model.G
+    nt = len(t_out)
+    Q = np.zeros((nt, model.ndof))
+    V = np.zeros_like(Q)
+    A = np.zeros_like(Q)
+    q, v, ap = full(0.0, q0[f], qd0[f])
+    r, *_ = accel(0.0, q, v, ap)
+    a0 = np.linalg.lstsq(Mff, r, rcond=None)[0]
+    counters = {"newton_iterations": 0, "substeps": 0, "relaxed": 0}
+
+    def forces(qq, vv):
+        fi, K = model.internal(qq)
+        fd, Dq, Dv = model.damping(qq, vv)
+        return fi[f] + fd[f], K, Dq, Dv
+
+    def step(state, t0, hs, last_resort):
+        """One HHT step of size hs from state (q_f, v_f, a_f, g_n, F_n, t0) → new state or None."""
+        qf_n, vf_n, a_f, g_n, F_n = state
+        qp, vp, app = presc(t0 + hs)
+        F_np1 = fext[f] - Mfp @ app[p]
+        qf = qf_n + hs * vf_n + 0.5 * hs * hs * a_f
+        dq_prev = None
+        for it in range(1, 41):
+            an = (qf - qf_n - hs * vf_n) / (beta * hs * hs) - (0.5 / beta - 1) * a_f
+            vn = vf_n + hs * ((1 - gamma) * a_f + gamma * an)
+            qq, vv = qp.copy(), vp.copy()
+            qq[f], vv[f] = qf, vn
+            g, K, Dq, Dv = forces(qq, vv)
+            res = Mff @ an + (1 + alpha) * g - alpha * g_n - ((1 + alpha) * F_np1 - alpha * F_n)
+            J = Mff / (beta * hs * hs) + (1 + alpha) * ((K + Dq)[np.ix_(f, f)] + gamma / (beta * hs) * Dv[np.ix_(f, f)])
+            dq = np.linalg.solve(J, -res)
+            if not np.all(np.isfinite(dq)):
+                return None
+            qf = qf + dq
+            counters["newton_iterations"] += 1
+            size = float(np.linalg.norm(dq))
+            scale = 1.0 + float(np.linalg.norm(qf))
+            if size <= 1e-12 * scale:
+                break
+            # a force law with a jump (legacy bottoming) can leave no root inside the step:
+            # Newton then cycles between the two sides; at the finest substep accept the
+            # cycle when its amplitude is negligible
+            if last_resort and dq_prev is not None and size <= 1e-7 * scale and it > 8:
+                counters["relaxed"] += 1
+                break
+            dq_prev = size
+        else:
+            return None
+        an = (qf - qf_n - hs * vf_n) / (beta * hs * hs) - (0.5 / beta - 1) * a_f
+        vn = vf_n + hs * ((1 - gamma) * a_f + gamma * an)
+        qq, vv = qp.copy(), vp.copy()
+        qq[f], vv[f] = qf, vn
+        g, *_ = forces(qq, vv)
+        return (qf, vn, an, g, F_np1), (qq, vv, app)
+
+    def advance(state, t0, hs, depth=0):
+        out = step(state, t0, hs, depth == 8)
+        if out is not None:
+            return out
+        if depth == 8:
+            raise ConvergenceError(f"{model.structure.path}: HHT Newton did not converge at t = {t0:.6g} s even "
+                                   f"with {2 ** depth} substeps; try a smaller dt than {h:g} s")
+        counters["substeps"] += 1
+        mid, _ = advance(state, t0, hs / 2, depth + 1)
+        return advance(mid, t0 + hs / 2, hs / 2, depth + 1)
+
+    g0, *_ = forces(q, v)
+    state = (q[f], v[f], a0, g0, fext[f] - Mfp @ ap[p])
+    Q[0], V[0], A[0] = q, v, ap
+    A[0, f] = a0
+    for k in range(1, nt):
+        state, (qq, vv, app) = advance(state, t_out[k - 1], h)
+        Q[k], V[k], A[k] = qq, vv, app
+        A[k, f] = state[2]
+    return Q, V, A, {"method": "hht", "alpha": alpha, **counters}
+
+
+def mechanical_energy(model, res):
+    """Kinetic + strain − work of the constant loads and gravity, (nt,) J (conserved when
+    there is no damping and the supports do not move)."""
+    kin = 0.5 * np.einsum("ti,ij,tj->t", res.qd, model.M, res.qd)
+    strain = np.array([model.energy(q) for q in res.q])
+    work = res.q @ (model.P + model.G)
+    return kin + strain - work

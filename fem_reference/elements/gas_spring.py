@@ -1,0 +1,141 @@
+"""Gas spring (section 2.5.2, eq. 2.64–2.88), the same law as the MuJoCo element, written
+here from its definition.
+
+Cylinder length L_g, remaining stroke L_s = L_g − L_pr − L_br (eq. 2.67), full stroke s
+(the thesis' L0), piston at its top stop when L_s = s.  With L₋ = s(1 − δ), L₊ = s(1 + δ):
+
+    F_gas = p0 A0 (s/L_s)^γ                                   L_s ≤ L₋   (eq. 2.70–2.77)
+          = F₋ (2t³ − 3t² + 1) + w F'₋ (t³ − 2t² + t)          L₋ < L_s < L₊, t = (L_s − L₋)/w, w = 2sδ
+          = 0                                                 L_s ≥ L₊
+    F₋ = p0 A0 (s/L₋)^γ,  F'₋ = −γ F₋ / L₋                    (eq. 2.81–2.82; eq. 2.83 is this cubic)
+
+Extension stop (eq. 2.85 as repaired in the MuJoCo element: stiffness from 0 at
+L_gmax = L_pr + L_br + s to k_stop at L_gmax + b, b = δ_stop L_gmax, smoothstep between,
+force its integral)::
+
+    F_stop = −k_stop b (ζ³ − ζ⁴/2),  0 < ζ = (L_g − L_gmax)/b < 1;   −k_stop (L_g − L_gmax − b/2),  ζ ≥ 1
+
+F_g = F_gas + F_stop (eq. 2.88).  Optional series coil (k_series > 0, free length L_series):
+element length l = L_g + L_series − F/k_series, F = F_g(L_g); solved by safeguarded Newton,
+tangent −dF/dl = k_g k_s/(k_g + k_s), k_g = −dF_g/dL_g.
+
+Energy U = −Φ(L_s) − Ψ(L_g) + F²/(2 k_series), Φ = ∫_s^{L_s} F_gas, Ψ = ∫_{L_gmax}^{L_g} F_stop
+(closed forms), zero at the top of the stroke.  Units: Pa, m², m, N/m, N, J.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ._axial import chord, from_force_law, lumped_mass
+
+DOFS = ("u", "v")
+REQUIRED = {"p0": "positive", "A0": "positive", "stroke": "positive", "gamma": "gamma",
+            "delta": "fraction", "k_stop": "positive"}
+OPTIONAL = {"L_pr": ("nonnegative", 0.0), "L_br": ("nonnegative", 0.0), "delta_stop": ("fraction-or-delta", None),
+            "k_series": ("nonnegative", 0.0), "L_series": ("nonnegative", 0.0), "mass": ("nonnegative", 0.0)}
+
+
+def check(p, where):
+    g, d = p["gamma"], p["delta"]
+    if not 2 * g * d / (1 - d) <= 3:
+        return (f"{where}: delta {d} makes the top-of-stroke cubic non-monotonic for gamma {g}; "
+                f"needs delta ≤ {3 / (2 * g + 3):.4g}")
+    return None
+
+
+def _gas(ls, p):
+    s, g = p["stroke"], p["gamma"]
+    f0 = p["p0"] * p["A0"]
+    lm, w = s * (1 - p["delta"]), 2 * s * p["delta"]
+    fm = f0 * (s / lm) ** g
+    dfm = -g * fm / lm
+    t = np.clip((ls - lm) / w, 0.0, 1.0)
+    safe = np.where(ls > 0, ls, np.nan)
+    iso = f0 * (s / np.minimum(safe, lm)) ** g
+    herm = fm * (2 * t ** 3 - 3 * t ** 2 + 1) + w * dfm * (t ** 3 - 2 * t ** 2 + t)
+    dherm = (fm * (6 * t ** 2 - 6 * t) + w * dfm * (3 * t ** 2 - 4 * t + 1)) / w
+    F = np.where(ls <= lm, iso, np.where(t < 1, herm, 0.0))
+    dF = np.where(ls <= lm, -g * iso / np.minimum(safe, lm), np.where(t < 1, dherm, 0.0))
+    return F, dF
+
+
+def _gas_integral(ls, p):
+    """Φ(L_s) = ∫_s^{L_s} F_gas."""
+    s, g = p["stroke"], p["gamma"]
+    f0 = p["p0"] * p["A0"]
+    lm, w = s * (1 - p["delta"]), 2 * s * p["delta"]
+    fm = f0 * (s / lm) ** g
+    dfm = -g * fm / lm
+
+    def h(t):
+        return fm * (t ** 4 / 2 - t ** 3 + t) + w * dfm * (t ** 4 / 4 - 2 * t ** 3 / 3 + t ** 2 / 2)
+
+    t = np.clip((ls - lm) / w, 0.0, 1.0)
+    below = np.minimum(np.where(ls > 0, ls, np.nan), lm)
+    iso = f0 * s ** g * (below ** (1 - g) - lm ** (1 - g)) / (1 - g)
+    return w * (h(t) - h(0.5)) + np.where(ls < lm, iso, 0.0)
+
+
+def _stop(lg, p):
+    lgmax = p["L_pr"] + p["L_br"] + p["stroke"]
+    b = p["delta_stop"] * lgmax
+    z = np.clip((lg - lgmax) / b, 0.0, None)
+    zc = np.minimum(z, 1.0)
+    F = np.where(z < 1, -p["k_stop"] * b * (zc ** 3 - zc ** 4 / 2), -p["k_stop"] * (lg - lgmax - b / 2))
+    dF = np.where(z < 1, -p["k_stop"] * (3 * zc ** 2 - 2 * zc ** 3), -p["k_stop"])
+    psi = np.where(z < 1, -p["k_stop"] * b * b * (zc ** 4 / 4 - zc ** 5 / 10),
+                   -p["k_stop"] * b * b * 0.15 - 0.5 * p["k_stop"] * ((lg - lgmax - b / 2) ** 2 - (b / 2) ** 2))
+    return F, dF, psi
+
+
+def cylinder_force(lg, p):
+    """(F_g, dF_g/dL_g) of the gas cylinder alone at cylinder length lg (ne,) m."""
+    F, dF = _gas(lg - p["L_pr"] - p["L_br"], p)
+    Fs, dFs, _ = _stop(lg, p)
+    return F + Fs, dF + dFs
+
+
+def _cylinder_length(l, p):
+    """L_g for element length l: l itself, or the series-coil root."""
+    ks = p["k_series"]
+    has = ks > 0
+    ks_safe = np.where(has, ks, 1.0)
+    lg = np.where(has, l - p["L_series"], l)
+    for _ in range(60):
+        F, dF = cylinder_force(lg, p)
+        # residual of l = L_g + L_series − F/k_s, in L_g; slope 1 − dF/k_s ≥ 1
+        r = np.where(has, lg + p["L_series"] - F / ks_safe - l, 0.0)
+        step = r / (1.0 - dF / ks_safe)
+        lg = lg - np.where(has, step, 0.0)
+        if np.all(np.abs(step) <= 1e-13 * np.maximum(1.0, np.abs(l))):
+            break
+    return lg
+
+
+def force_law(l, p):
+    """(F N, dF/dl N/m) for element lengths l (ne,) m."""
+    lg = _cylinder_length(l, p)
+    F, dF = cylinder_force(lg, p)
+    ks = p["k_series"]
+    dF_series = np.where(ks > 0, dF / (1.0 - dF / np.where(ks > 0, ks, 1.0)), dF)
+    return F, dF_series
+
+
+def internal(X, q, p):
+    _, l = chord(X, q)
+    F, dF = force_law(l, p)
+    return from_force_law(X, q, F, dF)
+
+
+def energy(X, q, p):
+    _, l = chord(X, q)
+    lg = _cylinder_length(l, p)
+    F, _ = cylinder_force(lg, p)
+    _, _, psi = _stop(lg, p)
+    ks = p["k_series"]
+    coil = np.where(ks > 0, F * F / (2 * np.where(ks > 0, ks, 1.0)), 0.0)
+    return -_gas_integral(lg - p["L_pr"] - p["L_br"], p) - psi + coil
+
+
+def mass(X, p, *, lumped=True):
+    return lumped_mass(X, p["mass"])

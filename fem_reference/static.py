@@ -1,0 +1,190 @@
+"""Static analysis: Newton–Raphson with load control (eq. 2.19–2.23) and arc-length control.
+
+Residual on the free dofs: R(q, λ) = f_int(q) − λ F_ref (eq. 2.23), F_ref = P + G
+(``scale = "all"``, the thesis) or, with ``scale = "loads"``, gravity is first brought to
+equilibrium and λ then scales P alone: R = f_int − G − λ P.
+
+* Load control: λ = λ_end·k/steps; Newton on each increment (K_T Δq = −R) until
+  ‖R‖ ≤ tol·max(1, ‖F_ref‖) and ‖Δq‖ ≤ tol·max(1, ‖q‖); an increment that fails is halved
+  (down to 1/1024 of the nominal one).  At a limit point this stops short: ``converged`` is
+  False and ``lambda`` is the last load factor reached (the thesis' C.1 behaviour).
+* Arc-length (Crisfield's cylindrical form): unknowns (q, λ) with the constraint
+  ‖Δq‖² = Δs² on the increment; the corrector solves the constraint's quadratic and keeps
+  the root closest to the previous direction, so the path is followed through limit points
+  and snap-through.  Δs adapts to the number of iterations (target 5).  It stops when λ
+  reaches λ_end or after ``max_steps`` increments.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .assembly import Model
+
+
+@dataclass
+class StaticResult:
+    """q: (ndof,) m/rad at the last converged point; lam: load factor reached; path: list of
+    (λ, q) converged points, λ = 0 first."""
+
+    q: np.ndarray
+    lam: float
+    converged: bool
+    path: list = field(default_factory=list)
+    iterations: int = 0
+    message: str = ""
+
+
+def _reference_load(model, scale):
+    return model.P + model.G if scale == "all" else model.P
+
+
+def _roundoff_floor(model, K):
+    """Smallest residual norm (N) the internal forces can resolve: stiff members turn the
+    rounding of their positions (eps·|X|) into force errors of order eps·K·|X|."""
+    return 100 * np.finfo(float).eps * float(np.max(np.abs(np.diag(K)))) * max(1.0, float(np.max(np.abs(model.X0))))
+
+
+def _newton(model, q, lam, fref, f0, tol, max_iter):
+    free = model.free
+    scale = max(1.0, float(np.linalg.norm(fref[free])), float(np.linalg.norm(f0[free])))
+    for it in range(1, max_iter + 1):
+        f, K = model.internal(q)
+        r = f[free] - f0[free] - lam * fref[free]
+        try:
+            dq = np.linalg.solve(K[np.ix_(free, free)], -r)
+        except np.linalg.LinAlgError:
+            return q, False, it
+        if not np.all(np.isfinite(dq)):
+            return q, False, it
+        q = q.copy()
+        q[free] += dq
+        small_r = np.linalg.norm(r) <= max(tol * scale, _roundoff_floor(model, K))
+        if small_r and np.linalg.norm(dq) <= tol * max(1.0, np.linalg.norm(q[free])):
+            return q, True, it
+    return q, False, max_iter
+
+
+def solve(model: Model, *, control="load", steps=10, tol=1e-10, max_iter=30, lambda_end=1.0, scale="all",
+          arc_length=None, max_steps=500, q0=None):
+    """Static equilibrium path.  Returns :class:`StaticResult`."""
+    q = np.zeros(model.ndof) if q0 is None else q0.copy()
+    f0 = np.zeros(model.ndof)
+    if scale == "loads":
+        g = solve(model_with_loads(model, P=np.zeros(model.ndof)), control="load", steps=steps, tol=tol,
+                  max_iter=max_iter, scale="all")
+        if not g.converged:
+            return StaticResult(g.q, 0.0, False, [], g.iterations, "gravity alone did not converge")
+        q = g.q
+        f0 = model.G.copy()
+    fref = _reference_load(model, scale)
+    if control == "arc-length":
+        return _arc_length(model, q, fref, f0, tol, max_iter, lambda_end, arc_length, max_steps)
+    path = [(0.0, q.copy())]
+    lam, dlam_nom = 0.0, lambda_end / steps
+    dlam, total_it = dlam_nom, 0
+    while abs(lam) < abs(lambda_end) - 1e-14 * abs(lambda_end):
+        target = lam + dlam
+        if (dlam > 0 and target > lambda_end) or (dlam < 0 and target < lambda_end):
+            target = lambda_end
+        qn, ok, it = _newton(model, q, target, fref, f0, tol, max_iter)
+        total_it += it
+        if ok:
+            q, lam = qn, target
+            path.append((lam, q.copy()))
+            dlam = min(dlam_nom, 2 * dlam) if dlam_nom > 0 else max(dlam_nom, 2 * dlam)
+        else:
+            dlam /= 2
+            if abs(dlam) < abs(dlam_nom) / 1024:
+                return StaticResult(q, lam, False, path, total_it,
+                                    f"no equilibrium beyond λ = {lam:.6g} under load control (limit point?); "
+                                    "use control = \"arc-length\" to follow the path")
+    return StaticResult(q, lam, True, path, total_it, "")
+
+
+def model_with_loads(model, *, P):
+    """A shallow copy of ``model`` with a different load vector P (ndof,)."""
+    m = object.__new__(Model)
+    m.__dict__.update(model.__dict__)
+    m.P = P
+    return m
+
+
+def _arc_length(model, q, fref, f0, tol, max_iter, lambda_end, ds, max_steps):
+    free = model.free
+    fr = fref[free]
+    scale = max(1.0, float(np.linalg.norm(fr)))
+    lam = 0.0
+    path = [(0.0, q.copy())]
+    # first predictor: tangent displacement for a small load factor
+    _, K = model.internal(q)
+    dq_t = np.linalg.solve(K[np.ix_(free, free)], fr)
+    if ds is None:
+        ds = 0.05 * abs(lambda_end) * float(np.linalg.norm(dq_t))
+    prev = dq_t / np.linalg.norm(dq_t) * np.sign(lambda_end)
+    prev_dlam_sign = np.sign(lambda_end)
+    total_it = 0
+    ds_min = ds * 1e-6
+    for _step in range(max_steps):
+        _, K = model.internal(q)
+        Kf = K[np.ix_(free, free)]
+        try:
+            dq_t = np.linalg.solve(Kf, fr)
+        except np.linalg.LinAlgError:
+            return StaticResult(q, lam, False, path, total_it, "singular tangent at a bifurcation point")
+        # predictor direction: keep going the way the path went
+        sign = np.sign(prev @ dq_t) if prev is not None and abs(prev @ dq_t) > 1e-14 else prev_dlam_sign
+        dlam = sign * ds / np.linalg.norm(dq_t)
+        Dq = dlam * dq_t
+        Dlam = dlam
+        qi = q.copy()
+        qi[free] += Dq
+        ok = False
+        for it in range(1, max_iter + 1):
+            f, K = model.internal(qi)
+            r = f[free] - f0[free] - (lam + Dlam) * fr
+            if np.linalg.norm(r) <= max(tol * scale, _roundoff_floor(model, K)) and it > 1:
+                ok = True
+                break
+            Kf = K[np.ix_(free, free)]
+            try:
+                a = np.linalg.solve(Kf, -r)
+                b = np.linalg.solve(Kf, fr)
+            except np.linalg.LinAlgError:
+                break
+            # ‖Dq + a + δλ b‖² = ds²
+            c2 = b @ b
+            c1 = 2 * b @ (Dq + a)
+            c0 = (Dq + a) @ (Dq + a) - ds * ds
+            disc = c1 * c1 - 4 * c2 * c0
+            if disc < 0:
+                break
+            roots = [(-c1 + np.sqrt(disc)) / (2 * c2), (-c1 - np.sqrt(disc)) / (2 * c2)]
+            cand = [(Dq + a + r_ * b) for r_ in roots]
+            k = int(np.argmax([c @ Dq for c in cand]))
+            dl = roots[k]
+            step = cand[k] - Dq
+            Dq = cand[k]
+            Dlam += dl
+            qi[free] += step
+        total_it += it
+        if not ok:
+            ds /= 2
+            if ds < ds_min:
+                return StaticResult(q, lam, False, path, total_it, "arc-length step could not converge")
+            continue
+        prev = Dq
+        prev_dlam_sign = np.sign(Dlam) if Dlam != 0 else prev_dlam_sign
+        lam_new = lam + Dlam
+        if (lam - lambda_end) * (lam_new - lambda_end) <= 0 and _step > 0 and lam_new != lam:
+            # crossed λ_end: land on it exactly with a load-controlled Newton from here
+            qn, okn, itn = _newton(model, qi, lambda_end, fref, f0, tol, max_iter)
+            total_it += itn
+            if okn:
+                path.append((lambda_end, qn.copy()))
+                return StaticResult(qn, lambda_end, True, path, total_it, "")
+        q, lam = qi, lam_new
+        path.append((lam, q.copy()))
+        ds = ds * min(2.0, max(0.5, np.sqrt(5.0 / max(it, 1))))
+    return StaticResult(q, lam, False, path, total_it, f"λ_end not reached in {max_steps} arc-length steps")

@@ -1,0 +1,349 @@
+"""Structure description: the versioned TOML format, parsed and checked.
+
+Schema ``sms-mj-structure/1`` (every table and key; SI units throughout)::
+
+    schema = "sms-mj-structure/1"        # required, exactly this
+    name = "..."                         # optional
+    description = "..."                  # optional
+    gravity = 9.80665                    # m/s², along −y; default 0
+
+    [[node]]          name, x, y, fix = [any of "u", "v", "theta"]  (default [])
+    [[element]]       name (optional), type, nodes = [n1, n2], plus the type's properties
+    [[mass]]          node, m (kg), J (kg·m², optional)
+    [[load]]          node, fx, fy (N), m (N·m); each optional, default 0
+    [excitation]      nodes = [...] (fixed nodes that follow the deck), pivot = [x, y],
+                      and either pulse = {shape = "half-sine", peak_g, duration_ms,
+                      channel = "heave" | "surge" | "pitch", start_s} or record = "deck.csv"
+                      (columns t, ax, az, pitch_acc as for ``sms-mj simulate --record``),
+                      units = "si" | "g"
+    [static]          control = "load" | "arc-length", steps, tol, max_iter, arc_length,
+                      max_steps, lambda_end, scale = "all" | "loads"
+    [dynamic]         duration, dt, method = "radau" | "bdf" | "hht" | "newmark", alpha,
+                      rtol, atol, start = "static" | "undeformed", lowpass_hz
+    [modes]           count, about = "static" | "undeformed"
+    [output]          nodes = [...] (nodes reported in paths and time series)
+
+Element types and their properties (see each module's docstring for the law):
+
+    bar                  E, A, [rho], [strain = "green-lagrange" | "engineering"]
+    bar-linear           E, A, [rho]
+    beam                 E, A, I, [rho]
+    beam-linear          E, A, I, [rho]
+    beam-large-rotation  E, A, I, [gauss_points]          (statics only)
+    spring               k, [L0], [mass]
+    spring-bottoming     k0, L0, L_min, L_max, delta_min, delta_max, k_min, k_max, [mass]
+    spring-legacy        k0, L0, L_min, L_max, factor, [mass]
+    gas-spring           p0, A0, stroke, gamma, delta, k_stop, [L_pr, L_br, delta_stop,
+                         k_series, L_series, mass]
+    damper               c, [mass]
+    damper-linear        c, [mass]
+
+Unknown tables and keys, missing properties, unknown node names, repeated names,
+zero-length elements and non-physical values are refused with :class:`StructureError`,
+whose message names the file, the table (with its index and name) and the key.
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .elements import (bar, bar_linear, beam, beam_large_rotation, beam_linear, bottoming_spring, damper,
+                       damper_linear, gas_spring, legacy_spring, spring)
+from .errors import StructureError
+
+SCHEMA = "sms-mj-structure/1"
+DOF_NAMES = ("u", "v", "theta")
+
+ELEMENT_TYPES = {
+    "bar": bar, "bar-linear": bar_linear, "beam": beam, "beam-linear": beam_linear,
+    "beam-large-rotation": beam_large_rotation, "spring": spring, "spring-bottoming": bottoming_spring,
+    "spring-legacy": legacy_spring, "gas-spring": gas_spring, "damper": damper, "damper-linear": damper_linear,
+}
+DAMPERS = {"damper", "damper-linear"}
+
+TOP_KEYS = {"schema", "name", "description", "gravity", "node", "element", "mass", "load", "excitation",
+            "static", "dynamic", "modes", "output"}
+SETTINGS = {
+    "static": {"control": ("load", "arc-length"), "steps": ("count", 10), "tol": ("positive", 1e-10),
+               "max_iter": ("count", 30), "arc_length": ("positive", None), "max_steps": ("count", 500),
+               "lambda_end": ("real", 1.0), "scale": ("all", "loads")},
+    "dynamic": {"duration": ("positive", 1.0), "dt": ("positive", 1e-3), "method": ("radau", "bdf", "hht", "newmark"),
+                "alpha": ("hht-alpha", -0.05), "rtol": ("positive", 1e-8), "atol": ("positive", 1e-10),
+                "start": ("static", "undeformed"), "lowpass_hz": ("positive", None)},
+    "modes": {"count": ("count", 6), "about": ("static", "undeformed")},
+}
+EXCITATION_KEYS = {"nodes", "pivot", "pulse", "record", "units"}
+PULSE_KEYS = {"shape": ("half-sine",), "peak_g": "real", "duration_ms": "positive", "channel": ("heave", "surge", "pitch"),
+              "start_s": "nonnegative"}
+
+
+@dataclass
+class ElementGroup:
+    """All elements of one type: node index pairs (ne, 2), parameters name → (ne,) array."""
+
+    type: str
+    module: object
+    names: list
+    nodes: np.ndarray
+    params: dict
+
+
+@dataclass
+class Structure:
+    """A parsed structure.  X: (n, 2) m; fixed: (n, 3) bool; loads: (n, 3) N, N, N·m."""
+
+    path: str
+    name: str
+    node_names: list
+    X: np.ndarray
+    fixed: np.ndarray
+    groups: list
+    masses: dict
+    loads: np.ndarray
+    gravity: float
+    excitation: dict | None
+    settings: dict
+    output_nodes: list = field(default_factory=list)
+
+    def node_index(self, name):
+        return self.node_names.index(name)
+
+    def group(self, type_):
+        return next((g for g in self.groups if g.type == type_), None)
+
+
+def load(path, *, overrides=None):
+    """Read and check a structure file.  overrides: dict merged into the parsed TOML (tests and
+    studies change a value without writing a file).  Returns a :class:`Structure`."""
+    path = Path(path)
+    if not path.is_file():
+        raise StructureError(f"{path}: no such structure file")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise StructureError(f"{path}: not valid TOML ({e})") from None
+    if overrides:
+        data = _merge(data, overrides)
+    return parse(data, str(path))
+
+
+def _merge(a, b):
+    out = dict(a)
+    for k, v in b.items():
+        out[k] = _merge(a[k], v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
+    return out
+
+
+def parse(data, source="<structure>"):
+    """Check a TOML document (already parsed into a dict) and build a :class:`Structure`."""
+    ctx = _Ctx(source)
+    unknown = sorted(set(data) - TOP_KEYS)
+    if unknown:
+        raise ctx.err("top level", unknown[0], f"unknown key; accepted {', '.join(sorted(TOP_KEYS))}")
+    if data.get("schema") != SCHEMA:
+        raise ctx.err("top level", "schema", f"must be {SCHEMA!r} (got {data.get('schema')!r})")
+    gravity = ctx.number("top level", "gravity", data.get("gravity", 0.0), "nonnegative")
+
+    nodes = data.get("node", [])
+    if not isinstance(nodes, list) or not nodes:
+        raise ctx.err("[[node]]", "node", "at least one [[node]] table is required")
+    names, X, fixed = [], [], []
+    for i, nd in enumerate(nodes):
+        where = f"[[node]] {i + 1}"
+        ctx.keys(where, nd, {"name", "x", "y", "fix"}, required={"name", "x", "y"})
+        nm = nd["name"]
+        if not isinstance(nm, str) or not nm:
+            raise ctx.err(where, "name", "must be a non-empty string")
+        if nm in names:
+            raise ctx.err(where, "name", f"node {nm!r} is defined twice")
+        where = f"[[node]] {i + 1} ({nm!r})"
+        names.append(nm)
+        X.append([ctx.number(where, "x", nd["x"], "real"), ctx.number(where, "y", nd["y"], "real")])
+        fix = nd.get("fix", [])
+        if not isinstance(fix, list) or any(f not in DOF_NAMES for f in fix):
+            raise ctx.err(where, "fix", f"must be a list of {', '.join(DOF_NAMES)} (got {fix!r})")
+        fixed.append([d in fix for d in DOF_NAMES])
+    X = np.array(X, dtype=float)
+
+    def node_ref(where, key, value):
+        if value not in names:
+            raise ctx.err(where, key, f"unknown node {value!r}; nodes are {', '.join(names)}")
+        return names.index(value)
+
+    raw = {}
+    for i, el in enumerate(data.get("element", [])):
+        where = f"[[element]] {i + 1}" + (f" ({el['name']!r})" if isinstance(el.get("name"), str) else "")
+        if "type" not in el:
+            raise ctx.err(where, "type", f"missing; accepted {', '.join(ELEMENT_TYPES)}")
+        typ = el["type"]
+        if typ not in ELEMENT_TYPES:
+            raise ctx.err(where, "type", f"unknown element type {typ!r}; accepted {', '.join(ELEMENT_TYPES)}")
+        mod = ELEMENT_TYPES[typ]
+        ctx.keys(where, el, {"name", "type", "nodes"} | set(mod.REQUIRED) | set(mod.OPTIONAL),
+                 required={"type", "nodes"} | set(mod.REQUIRED))
+        nl = el["nodes"]
+        if not isinstance(nl, list) or len(nl) != 2:
+            raise ctx.err(where, "nodes", f"must list two node names (got {nl!r})")
+        ij = [node_ref(where, "nodes", n) for n in nl]
+        L0 = float(np.hypot(*(X[ij[1]] - X[ij[0]])))
+        if ij[0] == ij[1] or L0 == 0.0:
+            raise ctx.err(where, "nodes", f"zero-length element: {nl[0]!r} and {nl[1]!r} coincide")
+        p = {}
+        for k, kind in mod.REQUIRED.items():
+            p[k] = ctx.number(where, k, el[k], kind)
+        for k, (kind, default) in mod.OPTIONAL.items():
+            if kind == "positive-or-initial":
+                p[k] = ctx.number(where, k, el[k], "positive") if k in el else L0
+            elif kind == "fraction-or-delta":
+                p[k] = ctx.number(where, k, el[k], "fraction") if k in el else p["delta"]
+            elif isinstance(kind, tuple):
+                v = el.get(k, default)
+                if v not in kind:
+                    raise ctx.err(where, k, f"accepted {', '.join(map(repr, kind))} (got {v!r})")
+                p[k] = v
+            else:
+                p[k] = ctx.number(where, k, el[k], kind) if k in el else default
+        if hasattr(mod, "check"):
+            msg = mod.check(p, f"{source}, {where}")
+            if msg:
+                raise StructureError(msg)
+        name = el.get("name", f"{typ}{i + 1}")
+        raw.setdefault(typ, []).append((name, ij, p))
+    groups = []
+    for typ, items in raw.items():
+        mod = ELEMENT_TYPES[typ]
+        keys = list(items[0][2])
+        params = {k: np.array([it[2][k] for it in items]) for k in keys}
+        groups.append(ElementGroup(typ, mod, [it[0] for it in items], np.array([it[1] for it in items]), params))
+    all_names = [n for g in groups for n in g.names]
+    dup = {n for n in all_names if all_names.count(n) > 1}
+    if dup:
+        raise ctx.err("[[element]]", "name", f"element name {sorted(dup)[0]!r} is used twice")
+
+    m_node, m_val, j_val = [], [], []
+    for i, ms in enumerate(data.get("mass", [])):
+        where = f"[[mass]] {i + 1}"
+        ctx.keys(where, ms, {"node", "m", "J"}, required={"node", "m"})
+        m_node.append(node_ref(where, "node", ms["node"]))
+        m_val.append(ctx.number(where, "m", ms["m"], "nonnegative"))
+        j_val.append(ctx.number(where, "J", ms.get("J", 0.0), "nonnegative"))
+    masses = {"node": np.array(m_node, dtype=int), "m": np.array(m_val), "J": np.array(j_val)}
+
+    loads = np.zeros((len(names), 3))
+    for i, ld in enumerate(data.get("load", [])):
+        where = f"[[load]] {i + 1}"
+        ctx.keys(where, ld, {"node", "fx", "fy", "m"}, required={"node"})
+        j = node_ref(where, "node", ld["node"])
+        for c, k in enumerate(("fx", "fy", "m")):
+            loads[j, c] += ctx.number(where, k, ld.get(k, 0.0), "real")
+
+    excitation = None
+    if "excitation" in data:
+        excitation = _excitation(ctx, data["excitation"], names, np.array(fixed), source)
+
+    settings = {}
+    for table, spec in SETTINGS.items():
+        given = data.get(table, {})
+        if not isinstance(given, dict):
+            raise ctx.err(f"[{table}]", table, "must be a table")
+        ctx.keys(f"[{table}]", given, set(spec), required=set())
+        out = {}
+        for k, kind in spec.items():
+            if all(isinstance(x, str) for x in kind):
+                v = given.get(k, kind[0])
+                if v not in kind:
+                    raise ctx.err(f"[{table}]", k, f"accepted {', '.join(map(repr, kind))} (got {v!r})")
+                out[k] = v
+            else:
+                knd, default = kind
+                out[k] = ctx.number(f"[{table}]", k, given[k], knd) if k in given else default
+        settings[table] = out
+
+    output_nodes = []
+    if "output" in data:
+        ctx.keys("[output]", data["output"], {"nodes"}, required=set())
+        output_nodes = [node_ref("[output]", "nodes", n) for n in data["output"].get("nodes", [])]
+
+    return Structure(source, data.get("name", Path(source).stem), names, X, np.array(fixed), groups, masses, loads,
+                     gravity, excitation, settings, output_nodes)
+
+
+def _excitation(ctx, ex, names, fixed, source):
+    where = "[excitation]"
+    ctx.keys(where, ex, EXCITATION_KEYS, required={"nodes"})
+    idx = []
+    for n in ex["nodes"]:
+        if n not in names:
+            raise ctx.err(where, "nodes", f"unknown node {n!r}; nodes are {', '.join(names)}")
+        j = names.index(n)
+        if not fixed[j, 0] or not fixed[j, 1]:
+            raise ctx.err(where, "nodes", f"deck node {n!r} must have u and v fixed (the deck prescribes them)")
+        idx.append(j)
+    pivot = ex.get("pivot", [0.0, 0.0])
+    if not (isinstance(pivot, list) and len(pivot) == 2):
+        raise ctx.err(where, "pivot", "must be [x, y] in m")
+    pivot = [ctx.number(where, "pivot", v, "real") for v in pivot]
+    units = ex.get("units", "si")
+    if units not in ("si", "g"):
+        raise ctx.err(where, "units", f"accepted 'si' or 'g' (got {units!r})")
+    if ("pulse" in ex) == ("record" in ex):
+        raise ctx.err(where, "pulse", "give exactly one of pulse = {...} or record = \"file.csv\"")
+    out = {"nodes": np.array(idx, dtype=int), "pivot": np.array(pivot), "units": units}
+    if "pulse" in ex:
+        pu = ex["pulse"]
+        ctx.keys(f"{where} pulse", pu, set(PULSE_KEYS), required={"peak_g", "duration_ms"})
+        out["pulse"] = {
+            "shape": pu.get("shape", "half-sine"),
+            "peak_g": ctx.number(f"{where} pulse", "peak_g", pu["peak_g"], "real"),
+            "duration_ms": ctx.number(f"{where} pulse", "duration_ms", pu["duration_ms"], "positive"),
+            "channel": pu.get("channel", "heave"),
+            "start_s": ctx.number(f"{where} pulse", "start_s", pu.get("start_s", 0.0), "nonnegative"),
+        }
+        if out["pulse"]["shape"] != "half-sine":
+            raise ctx.err(f"{where} pulse", "shape", "accepted 'half-sine'")
+        if out["pulse"]["channel"] not in PULSE_KEYS["channel"]:
+            raise ctx.err(f"{where} pulse", "channel", "accepted 'heave', 'surge' or 'pitch'")
+    else:
+        rec = Path(ex["record"])
+        if not rec.is_absolute():
+            rec = Path(source).parent / rec
+        out["record"] = str(rec)
+    return out
+
+
+class _Ctx:
+    def __init__(self, source):
+        self.source = source
+
+    def err(self, table, key, msg):
+        return StructureError(f"{self.source}, {table}, key {key!r}: {msg}")
+
+    def keys(self, where, table, allowed, *, required):
+        if not isinstance(table, dict):
+            raise self.err(where, "?", "must be a table")
+        for k in table:
+            if k not in allowed:
+                raise self.err(where, k, f"unknown key; accepted {', '.join(sorted(allowed))}")
+        for k in sorted(required):
+            if k not in table:
+                raise self.err(where, k, "missing (required)")
+
+    def number(self, where, key, v, kind):
+        if kind == "count":
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 100000:
+                raise self.err(where, key, f"must be a whole number ≥ 1 (got {v!r})")
+            return v
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise self.err(where, key, f"must be a finite number (got {v!r})")
+        v = float(v)
+        bad = {"positive": v <= 0, "nonnegative": v < 0, "fraction": not 0 < v < 1, "gamma": v <= 1,
+               "hht-alpha": not -1 / 3 <= v <= 0, "real": False}[kind]
+        if bad:
+            text = {"positive": "> 0", "nonnegative": "≥ 0", "fraction": "strictly between 0 and 1",
+                    "gamma": "> 1 (heat capacity ratio)", "hht-alpha": "in [−1/3, 0]"}[kind]
+            raise self.err(where, key, f"must be {text} (got {v!r})")
+        return v
