@@ -8,6 +8,7 @@ equilibrium and λ then scales P alone: R = f_int − G − λ P.
   ‖R‖ ≤ tol·max(1, ‖F_ref‖) and ‖Δq‖ ≤ tol·max(1, ‖q‖); an increment that fails is halved
   (down to 1/1024 of the nominal one).  At a limit point this stops short: ``converged`` is
   False and ``lambda`` is the last load factor reached (the thesis' C.1 behaviour).
+* Displacement control (:func:`displacement_control`): one free dof prescribed, λ unknown.
 * Arc-length (Crisfield's cylindrical form): unknowns (q, λ) with the constraint
   ‖Δq‖² = Δs² on the increment; the corrector solves the constraint's quadratic and keeps
   the root closest to the previous direction, so the path is followed through limit points
@@ -101,6 +102,31 @@ def solve(model: Model, *, control="load", steps=10, tol=1e-10, max_iter=30, lam
                                     f"no equilibrium beyond λ = {lam:.6g} under load control (limit point?); "
                                     "use control = \"arc-length\" to follow the path")
     return StaticResult(q, lam, True, path, total_it, "")
+
+
+def displacement_control(model, dof, value, *, q0=None, lam0=0.0, tol=1e-10, max_iter=50, scale="all"):
+    """Equilibrium with free dof ``dof`` held at ``value`` (m or rad) and the load factor λ
+    unknown (displacement control): Newton on (q_free∖dof, λ) with the Jacobian
+    [K_T(:, free∖dof) | −F_ref].  Returns (q (ndof,), λ, converged)."""
+    free = model.free
+    if dof not in free:
+        raise ValueError(f"dof {dof} is not free")
+    fref = _reference_load(model, scale)
+    f0 = model.G if scale == "loads" else np.zeros(model.ndof)
+    others = free[free != dof]
+    q = np.zeros(model.ndof) if q0 is None else q0.copy()
+    q[dof] = value
+    lam = lam0
+    for _ in range(max_iter):
+        f, K = model.internal(q)
+        r = f[free] - f0[free] - lam * fref[free]
+        J = np.concatenate([K[np.ix_(free, others)], -fref[free][:, None]], axis=1)
+        dx = np.linalg.solve(J, -r)
+        q[others] += dx[:-1]
+        lam += dx[-1]
+        if np.linalg.norm(dx[:-1]) <= tol * max(1.0, np.linalg.norm(q[free])) and abs(dx[-1]) <= tol * max(1.0, abs(lam)):
+            return q, lam, True
+    return q, lam, False
 
 
 def model_with_loads(model, *, P):

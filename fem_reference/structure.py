@@ -30,6 +30,7 @@ Element types and their properties (see each module's docstring for the law):
     beam                 E, A, I, [rho]
     beam-linear          E, A, I, [rho]
     beam-large-rotation  E, A, I, [gauss_points]          (statics only)
+    beam-corotational    E, A, I, [rho]                   (any rotation; lumped mass)
     spring               k, [L0], [mass]
     spring-bottoming     k0, L0, L_min, L_max, delta_min, delta_max, k_min, k_max, [mass]
     spring-legacy        k0, L0, L_min, L_max, factor, [mass]
@@ -51,7 +52,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .elements import (bar, bar_linear, beam, beam_large_rotation, beam_linear, bottoming_spring, damper,
+from .elements import (bar, bar_linear, beam, beam_corotational, beam_large_rotation, beam_linear, bottoming_spring, damper,
                        damper_linear, gas_spring, legacy_spring, spring)
 from .errors import StructureError
 
@@ -60,7 +61,7 @@ DOF_NAMES = ("u", "v", "theta")
 
 ELEMENT_TYPES = {
     "bar": bar, "bar-linear": bar_linear, "beam": beam, "beam-linear": beam_linear,
-    "beam-large-rotation": beam_large_rotation, "spring": spring, "spring-bottoming": bottoming_spring,
+    "beam-large-rotation": beam_large_rotation, "beam-corotational": beam_corotational, "spring": spring, "spring-bottoming": bottoming_spring,
     "spring-legacy": legacy_spring, "gas-spring": gas_spring, "damper": damper, "damper-linear": damper_linear,
 }
 DAMPERS = {"damper", "damper-linear"}

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._axial import initial_length
-from .bar import mass  # noqa: F401  (same mass matrices, eq. E.17–E.18)
+from . import bar
 
 DOFS = ("u", "v")
 REQUIRED = {"E": "positive", "A": "positive"}
@@ -33,3 +33,8 @@ def internal(X, q, p):
 def energy(X, q, p):
     K = stiffness(X, p)
     return 0.5 * np.einsum("ij,ijk,ik->i", q, K, q)
+
+
+def mass(X, p, *, lumped=False):
+    """Same mass matrices as the non-linear bar (eq. E.17–E.18)."""
+    return bar.mass(X, p, lumped=lumped)

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._beam import frame, gauss, hermite, local, to_global
-from .beam_linear import mass  # noqa: F401  (same consistent / lumped mass, eq. E.6–E.11)
+from . import beam_linear
 
 DOFS = ("u", "v", "theta")
 REQUIRED = {"E": "positive", "A": "positive", "I": "positive"}
@@ -60,3 +60,8 @@ def internal(X, Q, p):
 def energy(X, Q, p):
     L, T, w, a, b, c, ux, vx, vxx, ea = _strains(X, Q)
     return 0.5 * p["E"] * p["A"] * L * (ea ** 2 @ w) + 0.5 * p["E"] * p["I"] * L * (vxx ** 2 @ w)
+
+
+def mass(X, p, *, lumped=False):
+    """Same consistent / lumped mass as the linear beam (eq. E.6–E.11)."""
+    return beam_linear.mass(X, p, lumped=lumped)
