@@ -141,6 +141,7 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
         stats = {"nfev": int(sol.nfev), "njev": int(sol.njev), "nlu": int(sol.nlu), "method": method}
     elif method in ("hht", "newmark"):
         Q, V, A, stats = _hht(model, presc, q0, qd0, t_out, dt, 0.0 if method == "newmark" else alpha, accel, full)
+        stats["method"] = method
     else:
         raise StructureError(f"[dynamic] method {method!r}: accepted radau, bdf, hht, newmark")
     res = DynamicResult(t_out, Q, V, A, stats=stats)
@@ -234,7 +235,7 @@ def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full):
         state, (qq, vv, app) = advance(state, t_out[k - 1], h)
         Q[k], V[k], A[k] = qq, vv, app
         A[k, f] = state[2]
-    return Q, V, A, {"method": "hht", "alpha": alpha, **counters}
+    return Q, V, A, {"alpha": alpha, **counters}
 
 
 def mechanical_energy(model, res):

@@ -7,7 +7,8 @@ equilibrium and λ then scales P alone: R = f_int − G − λ P.
 * Load control: λ = λ_end·k/steps; Newton on each increment (K_T Δq = −R) until
   ‖R‖ ≤ tol·max(1, ‖F_ref‖) and ‖Δq‖ ≤ tol·max(1, ‖q‖); an increment that fails is halved
   (down to 1/1024 of the nominal one).  At a limit point this stops short: ``converged`` is
-  False and ``lambda`` is the last load factor reached (the thesis' C.1 behaviour).
+  False and ``lambda`` is the last load factor reached (the thesis' C.1 behaviour) — unless
+  Newton lands on another branch, which is reported as a probable snap-through jump.
 * Displacement control (:func:`displacement_control`): one free dof prescribed, λ unknown.
 * Arc-length (Crisfield's cylindrical form): unknowns (q, λ) with the constraint
   ‖Δq‖² = Δs² on the increment; the corrector solves the constraint's quadratic and keeps
@@ -41,6 +42,18 @@ def _reference_load(model, scale):
     return model.P + model.G if scale == "all" else model.P
 
 
+def _solve(K, r):
+    """K⁻¹ r, or the least-squares (minimum-norm) step where K is singular — an unloaded
+    mechanism, say a slack spring-pendulum, has no stiffness yet in its free direction."""
+    try:
+        x = np.linalg.solve(K, r)
+        if np.all(np.isfinite(x)):
+            return x
+    except np.linalg.LinAlgError:
+        pass
+    return np.linalg.lstsq(K, r, rcond=None)[0]
+
+
 def _roundoff_floor(model, K):
     """Smallest residual norm (N) the internal forces can resolve: stiff members turn the
     rounding of their positions (eps·|X|) into force errors of order eps·K·|X|."""
@@ -53,10 +66,7 @@ def _newton(model, q, lam, fref, f0, tol, max_iter):
     for it in range(1, max_iter + 1):
         f, K = model.internal(q)
         r = f[free] - f0[free] - lam * fref[free]
-        try:
-            dq = np.linalg.solve(K[np.ix_(free, free)], -r)
-        except np.linalg.LinAlgError:
-            return q, False, it
+        dq = _solve(K[np.ix_(free, free)], -r)
         if not np.all(np.isfinite(dq)):
             return q, False, it
         q = q.copy()
@@ -85,6 +95,7 @@ def solve(model: Model, *, control="load", steps=10, tol=1e-10, max_iter=30, lam
     path = [(0.0, q.copy())]
     lam, dlam_nom = 0.0, lambda_end / steps
     dlam, total_it = dlam_nom, 0
+    jumps, last_move = [], None
     while abs(lam) < abs(lambda_end) - 1e-14 * abs(lambda_end):
         target = lam + dlam
         if (dlam > 0 and target > lambda_end) or (dlam < 0 and target < lambda_end):
@@ -92,6 +103,10 @@ def solve(model: Model, *, control="load", steps=10, tol=1e-10, max_iter=30, lam
         qn, ok, it = _newton(model, q, target, fref, f0, tol, max_iter)
         total_it += it
         if ok:
+            move = float(np.linalg.norm(qn[model.free] - q[model.free])) / abs(target - lam)
+            if last_move is not None and move > 20 * last_move:
+                jumps.append(lam)
+            last_move = move
             q, lam = qn, target
             path.append((lam, q.copy()))
             dlam = min(dlam_nom, 2 * dlam) if dlam_nom > 0 else max(dlam_nom, 2 * dlam)
@@ -101,7 +116,12 @@ def solve(model: Model, *, control="load", steps=10, tol=1e-10, max_iter=30, lam
                 return StaticResult(q, lam, False, path, total_it,
                                     f"no equilibrium beyond λ = {lam:.6g} under load control (limit point?); "
                                     "use control = \"arc-length\" to follow the path")
-    return StaticResult(q, lam, True, path, total_it, "")
+    msg = ""
+    if jumps:
+        msg = (f"the increment after λ = {jumps[0]:.6g} moved the structure over 20 times further per unit load than "
+               "the one before: probably a snap-through jump to another branch; use control = \"arc-length\" to "
+               "follow the path")
+    return StaticResult(q, lam, True, path, total_it, msg)
 
 
 def displacement_control(model, dof, value, *, q0=None, lam0=0.0, tol=1e-10, max_iter=50, scale="all"):
@@ -121,7 +141,7 @@ def displacement_control(model, dof, value, *, q0=None, lam0=0.0, tol=1e-10, max
         f, K = model.internal(q)
         r = f[free] - f0[free] - lam * fref[free]
         J = np.concatenate([K[np.ix_(free, others)], -fref[free][:, None]], axis=1)
-        dx = np.linalg.solve(J, -r)
+        dx = _solve(J, -r)
         q[others] += dx[:-1]
         lam += dx[-1]
         if np.linalg.norm(dx[:-1]) <= tol * max(1.0, np.linalg.norm(q[free])) and abs(dx[-1]) <= tol * max(1.0, abs(lam)):
@@ -145,7 +165,7 @@ def _arc_length(model, q, fref, f0, tol, max_iter, lambda_end, ds, max_steps):
     path = [(0.0, q.copy())]
     # first predictor: tangent displacement for a small load factor
     _, K = model.internal(q)
-    dq_t = np.linalg.solve(K[np.ix_(free, free)], fr)
+    dq_t = _solve(K[np.ix_(free, free)], fr)
     if ds is None:
         ds = 0.05 * abs(lambda_end) * float(np.linalg.norm(dq_t))
     prev = dq_t / np.linalg.norm(dq_t) * np.sign(lambda_end)
@@ -155,10 +175,7 @@ def _arc_length(model, q, fref, f0, tol, max_iter, lambda_end, ds, max_steps):
     for _step in range(max_steps):
         _, K = model.internal(q)
         Kf = K[np.ix_(free, free)]
-        try:
-            dq_t = np.linalg.solve(Kf, fr)
-        except np.linalg.LinAlgError:
-            return StaticResult(q, lam, False, path, total_it, "singular tangent at a bifurcation point")
+        dq_t = _solve(Kf, fr)
         # predictor direction: keep going the way the path went
         sign = np.sign(prev @ dq_t) if prev is not None and abs(prev @ dq_t) > 1e-14 else prev_dlam_sign
         dlam = sign * ds / np.linalg.norm(dq_t)
@@ -174,11 +191,8 @@ def _arc_length(model, q, fref, f0, tol, max_iter, lambda_end, ds, max_steps):
                 ok = True
                 break
             Kf = K[np.ix_(free, free)]
-            try:
-                a = np.linalg.solve(Kf, -r)
-                b = np.linalg.solve(Kf, fr)
-            except np.linalg.LinAlgError:
-                break
+            a = _solve(Kf, -r)
+            b = _solve(Kf, fr)
             # ‖Dq + a + δλ b‖² = ds²
             c2 = b @ b
             c1 = 2 * b @ (Dq + a)

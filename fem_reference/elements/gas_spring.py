@@ -16,7 +16,7 @@ force its integral)::
     F_stop = −k_stop b (ζ³ − ζ⁴/2),  0 < ζ = (L_g − L_gmax)/b < 1;   −k_stop (L_g − L_gmax − b/2),  ζ ≥ 1
 
 F_g = F_gas + F_stop (eq. 2.88).  Optional series coil (k_series > 0, free length L_series):
-element length l = L_g + L_series − F/k_series, F = F_g(L_g); solved by safeguarded Newton,
+element length l = L_g + L_series − F/k_series, F = F_g(L_g); solved by bracketed Newton,
 tangent −dF/dl = k_g k_s/(k_g + k_s), k_g = −dF_g/dL_g.
 
 Energy U = −Φ(L_s) − Ψ(L_g) + F²/(2 k_series), Φ = ∫_s^{L_s} F_gas, Ψ = ∫_{L_gmax}^{L_g} F_stop
@@ -96,20 +96,49 @@ def cylinder_force(lg, p):
 
 
 def _cylinder_length(l, p):
-    """L_g for element length l: l itself, or the series-coil root."""
+    """L_g for element length l: l itself, or the root of the series-coil equation
+
+        r(L_g) = L_g + L_series − F_g(L_g)/k_series − l = 0,
+
+    r' = 1 − F_g'/k_series ≥ 1, so the root is unique: bracketed, then Newton steps kept
+    inside the bracket (bisection where Newton would leave it).  Raises FloatingPointError
+    if it does not converge, rather than return a wrong force."""
     ks = p["k_series"]
     has = ks > 0
+    if not np.any(has):
+        return np.array(l, dtype=float)
     ks_safe = np.where(has, ks, 1.0)
-    lg = np.where(has, l - p["L_series"], l)
-    for _ in range(60):
+
+    def resid(lg):
         F, dF = cylinder_force(lg, p)
-        # residual of l = L_g + L_series − F/k_s, in L_g; slope 1 − dF/k_s ≥ 1
-        r = np.where(has, lg + p["L_series"] - F / ks_safe - l, 0.0)
-        step = r / (1.0 - dF / ks_safe)
-        lg = lg - np.where(has, step, 0.0)
-        if np.all(np.abs(step) <= 1e-13 * np.maximum(1.0, np.abs(l))):
+        F = np.where(np.isnan(F), np.inf, F)  # zero gas volume: infinite force
+        return np.where(has, lg + p["L_series"] - F / ks_safe - l, 0.0), np.where(has, 1.0 - dF / ks_safe, 1.0)
+
+    lg = np.where(has, l - p["L_series"], l)
+    lo, hi = lg.copy(), lg.copy()
+    step = np.maximum(1e-6, 0.01 * np.abs(lg))
+    for _ in range(200):
+        r_lo, _ = resid(lo)
+        r_hi, _ = resid(hi)
+        need_lo, need_hi = r_lo > 0, r_hi < 0
+        if not (np.any(need_lo) or np.any(need_hi)):
             break
-    return lg
+        lo = np.where(need_lo, lo - step, lo)
+        hi = np.where(need_hi, hi + step, hi)
+        step *= 2
+    tol = 1e-13 * np.maximum(1.0, np.abs(l))
+    for _ in range(200):
+        r, dr = resid(lg)
+        lo = np.where(r < 0, lg, lo)
+        hi = np.where(r > 0, lg, hi)
+        newton = lg - r / dr
+        inside = (newton > lo) & (newton < hi) & np.isfinite(newton)
+        new = np.where(inside, newton, 0.5 * (lo + hi))
+        done = (np.abs(new - lg) <= tol) | (hi - lo <= tol)
+        lg = new
+        if np.all(done | ~has):
+            return lg
+    raise FloatingPointError("gas spring: the series-coil equation did not converge")
 
 
 def force_law(l, p):

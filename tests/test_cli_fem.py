@@ -1,0 +1,76 @@
+"""`sms-mj fem static|dynamic|modes FILE.toml` and `sms-mj validate --suite fem`: the issue's
+keys, output files and bad input (exit 2, nothing written)."""
+import json
+from pathlib import Path
+
+import pytest
+
+import fem_reference
+from sms_mj.cli import main
+
+EX = Path(fem_reference.__file__).parent / "examples"
+
+
+def run(argv, capsys):
+    rc = main(argv)
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_fem_static_keys_and_path(tmp_path, capsys):
+    rc, out, _ = run(["fem", "static", str(EX / "von-mises-truss.toml"), "--json", "--path",
+                      "--control", "arc-length", "--out", str(tmp_path)], capsys)
+    d = json.loads(out)
+    assert rc == 0 and d["converged"] and d["lambda"] == pytest.approx(1.0)
+    assert set(d["nodes"]["C"]) == {"u", "v", "theta"}
+    assert len(d["path"]["lambda"]) == len(d["path"]["nodes"]["C"]["v"]) > 3
+    assert min(d["path"]["lambda"]) < 0  # through the snap
+    assert {p.name for p in tmp_path.iterdir()} == {"path.csv", "path.png", "static.json"}
+    assert (tmp_path / "path.csv").read_text().splitlines()[0] == "lambda,C_u,C_v,C_theta"
+
+
+def test_fem_static_load_control_reports_limit(capsys):
+    rc, out, _ = run(["fem", "static", str(EX / "von-mises-truss.toml"), "--json", "--control", "load",
+                      "--steps", "400"], capsys)
+    d = json.loads(out)
+    assert rc == 0 and not d["converged"] and 0.85 < d["lambda"] < 0.9 and "arc-length" in d["message"]
+
+
+def test_fem_modes(capsys):
+    rc, out, _ = run(["fem", "modes", str(EX / "linkage-f3.toml"), "--json"], capsys)
+    d = json.loads(out)
+    assert rc == 0 and len(d["frequencies_hz"]) == 3 and d["frequencies_hz"][0] == pytest.approx(0.456, abs=1e-3)
+
+
+def test_fem_dynamic_summary_and_files(tmp_path, capsys):
+    rc, out, _ = run(["fem", "dynamic", str(EX / "sdof.toml"), "--json", "--out", str(tmp_path)], capsys)
+    d = json.loads(out)
+    assert rc == 0
+    assert d["nodes"]["seat"]["peak_ay_g"] == pytest.approx(4.021, abs=2e-3)
+    assert set(d["elements"]["spring"]) == {"min_m", "max_m"}
+    header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert header[:2] == ["t", "seat_u"] and "spring_length" in header and "spring_force" in header
+
+
+def test_validate_suite_fem(capsys):
+    rc, out, _ = run(["validate", "--suite", "fem", "--case", "leaf-springs", "--case", "diamond", "--json"], capsys)
+    d = json.loads(out)
+    assert rc == 0 and d["passed"] and d["cases"]
+    assert set(d["cases"][0]) == {"name", "quantity", "reference", "value", "rel_error", "tolerance", "passed"}
+
+
+@pytest.mark.parametrize("argv,match", [
+    (["fem", "static", "missing.toml"], "no such structure file"),
+    (["fem", "static", "{bad}", "--steps", "0"], "--steps 0"),
+    (["fem", "dynamic", "{beam}"], "is for static analyses only"),
+    (["fem", "dynamic", str(EX / "sdof.toml"), "--dt", "2", "--duration", "1"], "need 0 < dt ≤ duration"),
+    (["validate", "--suite", "fem", "--case", "nope"], "--case 'nope'"),
+])
+def test_fem_bad_input(tmp_path, capsys, argv, match):
+    bad = tmp_path / "bad.toml"
+    bad.write_text((EX / "sdof.toml").read_text())
+    argv = [a.replace("{bad}", str(bad)).replace("{beam}", str(EX / "cantilever.toml")) for a in argv]
+    out_dir = tmp_path / "out"
+    rc, _, err = run(argv + ["--out", str(out_dir)], capsys)
+    assert rc == 2 and match in err
+    assert not out_dir.exists()
