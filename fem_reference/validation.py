@@ -334,6 +334,8 @@ def f31_reference(theta0, duration, g, p=F31):
     crossing.terminal = True
     t0, y0, hard, ts, ths, events = 0.0, [theta0, 0.0], False, [], [], 0
     while t0 < duration:
+        if len(ts) > 200:
+            raise RuntimeError("eq. F.31 reference: the motion slides along L_max (over 200 crossings)")
         sol = solve_ivp(rhs, (t0, duration), y0, method="DOP853", rtol=1e-12, atol=1e-12, events=crossing,
                         args=(hard,), max_step=1e-3)
         ts.append(sol.t)

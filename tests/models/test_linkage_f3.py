@@ -28,7 +28,11 @@ def f31(p):
 
 
 def integrate_f31(p, th0, t):
-    """Integrate F.31 exactly across the stiffness jumps (restart at each crossing)."""
+    """Integrate F.31 exactly across the stiffness jumps (restart at each crossing).
+
+    Returns None when the crossings do not stop (over 200 restarts): with a force that jumps
+    at L_max the motion can slide along the threshold (each side pushes towards the other),
+    where F.31 has no classical solution to compare with."""
     lab, lbc = p["L_AB"], p["L_BC"]
     rhs = f31(p)
 
@@ -40,7 +44,11 @@ def integrate_f31(p, th0, t):
 
     evs = [make(p["L_max"]), make(p["L_min"])]
     y, t0, done, out_y = [th0, 0.0], 0.0, -math.inf, []
+    restarts = 0
     while t0 < t[-1]:
+        restarts += 1
+        if restarts > 200:
+            return None
         sol = solve_ivp(rhs, (t0, t[-1]), y, method="DOP853", rtol=1e-11, atol=1e-12, events=evs, dense_output=True)
         seg = (t > done) & (t <= sol.t[-1])
         if seg.any():
@@ -71,6 +79,7 @@ def test_f4_run_follows_f31_including_bottoming():
     res = simulate(lk, duration=5.0, record_bodies=False)
     assert res.summary["bottoming_events"] >= 1  # the spring passes L_max = 281 (figure F.6)
     ref = integrate_f31(lk.params, res.angle[0], res.t)
+    assert ref is not None
     assert np.max(np.abs(res.angle - ref)) < 1e-3
 
 
@@ -108,6 +117,7 @@ def test_random_linkages_follow_f31(p):
     th0 = q0[0] + lk.angle_offset
     tt = np.linspace(0, t_end, 201)
     ref = integrate_f31(p, th0, tt)
+    assume(ref is not None)  # sliding along the force jump: no classical reference
     assume(np.all((ref > math.radians(10)) & (ref < math.radians(80))))
     # a trajectory that only grazes L_max is ill-posed with a force that jumps there (whether it
     # crosses by 1e-6 m decides the rest of the run); keep clear crossings and clear misses
@@ -115,6 +125,7 @@ def test_random_linkages_follow_f31(p):
     assume(abs(Lr.max() - p["L_max"]) > 0.05 * (Lr.max() - Lr.min()))
     res = simulate(lk, duration=t_end, record_bodies=False)
     ref = integrate_f31(p, res.angle[0], res.t)
+    assume(ref is not None)
     assert np.max(np.abs(res.angle - ref)) < 1e-3
 
 
