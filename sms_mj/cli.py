@@ -437,7 +437,7 @@ def cmd_validate(a):
     if a.out:
         write_json(a.out / "validation.json", out)
     lines = [f"{'ok  ' if r['passed'] else 'FAIL'} {r['name']}: {r['quantity']}: reference {r['reference']:.6g}, "
-             f"value {r['value']:.6g}, error {r['rel_error']:.2e} (tolerance {r['tolerance']:.0e})" for r in rows]
+             f"value {r['value']:.6g}, error {r['rel_error']:.2e} (tolerance {r['tolerance']:.2g})" for r in rows]
     lines.append(f"{len(rows) - out['failed']}/{len(rows)} passed")
     _emit(a, out, "\n".join(lines))
     return 0 if out["passed"] else 1

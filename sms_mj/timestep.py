@@ -6,9 +6,13 @@ law can reach, i.e. the bottomed stiffness) and a damper's rate is c/m_eff.  The
 h = 0.3/ω_max (RK4 is accurate at h·ω ≈ 0.2–0.5, notes/mujoco-4.md), at most ``h_max`` and at
 most 1/200 of the shortest input feature (pulse duration).  A law whose force jumps (the
 legacy bottoming) makes fixed-step RK4 first order at each crossing: the misplaced impulse
-moves the mass by about ½(ΔF/m_eff)h², so the step is also kept below
-√(2·ε·ℓ·m_eff/ΔF) with ε = 1e-6 and ℓ the distance of the jump from the free length
-(measured on linkage-f3: angle error 4e-3 rad at h = 1 ms, 8e-5 rad at the rule's step).
+moves the mass by about ½(ΔF/m_eff)h² at once, and leaves a velocity error of about
+ΔF·h/(2 m_eff) that keeps moving it on the element's own time scale 1/ω0, ω0 = √(k0/m_eff).
+The step is therefore also kept below √(2·ε·ℓ·m_eff/ΔF) (ε = 1e-6) and below
+2·ε_v·ℓ·√(k0·m_eff)/ΔF (ε_v = 1e-4), ℓ the distance of the jump from the free length.
+Measured: on linkage-f3 (F.4) the angle error is 4e-3 rad at h = 1 ms; on a random linkage
+the position rule alone (h = 2.2e-4 s) left 1.9e-3 rad, the velocity rule brings it to the
+1e-4 level (5e-5 rad at 1e-5 s, converging at first order).
 A requested step with
 h·ω_max above the integrator's stability bound is refused.
 """
@@ -43,6 +47,7 @@ def stiffest(model, meff):
 
 
 JUMP_EPS = 1e-6
+JUMP_EPS_V = 1e-4
 
 
 def jump_step(model, meff):
@@ -54,7 +59,8 @@ def jump_step(model, meff):
             continue
         dF, ell = fj(*el.param_tuple())
         if dF > 0:
-            h = min(h, math.sqrt(2 * JUMP_EPS * ell * me / dF))
+            h = min(h, math.sqrt(2 * JUMP_EPS * ell * me / dF),
+                    2 * JUMP_EPS_V * ell * math.sqrt(el.params["k0"] * me) / dF)
     return h
 
 

@@ -4,11 +4,12 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings, strategies as st
+from hypothesis import HealthCheck, assume, given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
-from sms_mj import G
+from sms_mj import G, timestep
 from sms_mj.models import build
+from sms_mj.physics import SeatPhysics
 from sms_mj.simulate import simulate, static_equilibrium
 
 
@@ -104,14 +105,26 @@ def linkage(draw):
     P = -draw(st.floats(0.0, 2.0)) * (mb + mc) * G
     stroke = max(abs(P) * lab * math.cos(th_eq) / (k * dLdth), 0.01 * L)
     L_max = L + draw(st.floats(0.3, 3.0)) * stroke
-    return dict(L_AB=lab, L_BC=lbc, m_B=mb, m_C=mc, k=k, L0=L0, c=c, P=P, L_min=0.05 * L0, L_max=L_max,
-                factor=draw(st.floats(1.0, 4.0)), theta_ref_deg=math.degrees(th_eq))
+    p = dict(L_AB=lab, L_BC=lbc, m_B=mb, m_C=mc, k=k, L0=L0, c=c, P=P, L_min=0.05 * L0, L_max=L_max,
+             factor=draw(st.floats(1.0, 4.0)), theta_ref_deg=math.degrees(th_eq))
+    # gravity and the spring's geometry can make the unloaded equilibrium unstable (negative
+    # effective stiffness): then any 1e-7 rad difference between two exact solvers grows
+    # without bound, and there is nothing to compare; keep stable equilibria only
+    rhs = f31(dict(p, P=0.0))
+    h = 1e-6
+    w2 = -(rhs(0, [th_eq + h, 0.0])[1] - rhs(0, [th_eq - h, 0.0])[1]) / (2 * h)
+    assume(w2 > 0.25 * (2 * math.pi * fn) ** 2)
+    return p
 
 
-@settings(max_examples=12)
+@settings(max_examples=12, suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
 @given(linkage())
 def test_random_linkages_follow_f31(p):
     lk = build("linkage-f3", **p)
+    # large force jumps make the step rule pick steps of a few µs; keep each run within
+    # 100 000 steps so that the property test has a bounded cost
+    ph = SeatPhysics(lk, lk.compile(dt=1e-3))
+    assume(timestep.choose(lk, ph)[0] >= 2e-5)
     t_end = 2.0
     q0 = static_equilibrium(lk)
     th0 = q0[0] + lk.angle_offset
@@ -133,8 +146,6 @@ def test_undamped_free_vibration_conserves_energy():
     lk = build("linkage-f3", c=0.0, factor=1.0, L_max=400.0)
     q0 = static_equilibrium(lk)
     m = lk.compile(dt=1e-3)
-    from sms_mj.physics import SeatPhysics
-
     ph = SeatPhysics(lk, m)
     d = ph.d
     d.qpos[:] = q0 + np.array([0.05, -0.05])
