@@ -282,6 +282,63 @@ def cmd_metrics(a):
     _emit(a, m, summary_text(m))
 
 
+def cmd_impacts(a):
+    from .injury.records import read_seat_record
+    from .io import write_csv, write_json
+    from .waves import impacts as wi
+
+    rec = read_seat_record(a.record, units=a.units, accelerometer=a.accelerometer)
+    if "az" not in rec.channels:
+        raise InputError(f"record {a.record}: a vertical channel az is required")
+    if a.threshold_g <= 0:
+        raise InputError(f"--threshold-g {a.threshold_g}: accepted > 0")
+    chans = {}
+    for k, v in rec.channels.items():
+        v = wi.moving_average(v, a.moving_average)
+        chans[k] = wi.lowpass(v, rec.fs, a.lowpass_hz) if a.lowpass_hz else v
+    found = wi.segment(rec.t, chans["az"], ax=chans.get("ax"), threshold=a.threshold_g * G, end=a.end)
+    out = {"record": str(a.record), "fs_hz": rec.fs, "impacts": found}
+    if a.out:
+        write_json(a.out / "impacts.json", out)
+        write_csv(a.out / "impacts.csv", ["t", "az", "az_cut", "az_halfsine"],
+                  [rec.t, chans["az"], wi.cut_record(rec.t, chans["az"], found), wi.halfsine_record(rec.t, found)])
+        f, A = wi.spectrum(chans["az"], rec.fs)
+        write_csv(a.out / "spectrum.csv", ["f_hz", "amplitude_m_s2"], [f, A])
+    lines = [f"{len(found)} impacts in {a.record}"]
+    for i, m in enumerate(found, 1):
+        lines.append(f"  {i}: {m['t_start']:.3f}–{m['t_end']:.3f} s, peak {m['peak_g']:.3f} g, "
+                     f"{m['duration_ms']:.1f} ms, Δv {m['dv_m_s']:.3f} m/s (half-sine {m['halfsine_dv_error_pct']:+.2f} %)")
+    _emit(a, out, "\n".join(lines))
+
+
+def cmd_sea_state(a):
+    from .io import write_csv, write_json
+    from .waves import seastate
+
+    if a.craft not in seastate.CRAFTS:
+        raise InputError(f"--craft {a.craft!r}: accepted {', '.join(seastate.CRAFTS)}")
+    if a.duration_s > 86400:
+        raise InputError(f"--duration-s {a.duration_s}: accepted up to 86400 s")
+    if a.tp_s is not None and a.tp_s <= 0:
+        raise InputError(f"--tp-s {a.tp_s}: accepted > 0")
+    times, peaks, durations, st = seastate.impact_sequence(
+        seastate.CRAFTS[a.craft], speed_kn=a.speed_kn, hs_m=a.hs_m, tp_s=a.tp_s, duration_s=a.duration_s,
+        seed=a.seed, heading_deg=a.heading_deg, p_slam=a.p_slam, spectrum=a.spectrum)
+    out = dict(st, speed_kn=a.speed_kn, hs_m=a.hs_m, duration_s=a.duration_s, seed=a.seed)
+    if a.out:
+        t, az = seastate.deck_record(times, peaks, durations, a.duration_s)
+        write_csv(a.out / "deck.csv", ["t", "az"], [t, az])
+        write_csv(a.out / "impacts.csv", ["t_impact_s", "peak_g", "duration_ms"], [times, peaks / G, durations * 1000])
+        write_json(a.out / "sea_state.json", out)
+        out["record"] = str(a.out / "deck.csv")
+    text = (f"{a.craft} at {a.speed_kn:g} kn in H1/3 = {a.hs_m:g} m: {st['impacts']} impacts in {a.duration_s:g} s "
+            f"({st['impact_rate_per_min']:.1f}/min), mean peak {st['mean_peak_g']:.2f} g, A1/10 {st['a1_10_g']:.2f} g "
+            f"(Savitsky–Brown {st['savitsky_brown_a1_10_g']:.2f} g)")
+    for w in st["warnings"]:
+        text += f"\n  warning: {w}"
+    _emit(a, out, text)
+
+
 def _fem_load(a):
     from fem_reference import structure
 
@@ -494,6 +551,31 @@ def parser():
     t.add_argument("--points", type=int, default=60, help="natural frequencies from 0.1 to 20 Hz")
     _common(t)
     t.set_defaults(func=cmd_transmissibility)
+
+    im = sub.add_parser("impacts", help="segment the wave impacts of a deck record (section 4.3.1)")
+    im.add_argument("--record", type=Path, required=True, help="CSV: t [s], az (and ax) in m/s² unless --units g")
+    im.add_argument("--units", choices=("si", "g"), default="si")
+    im.add_argument("--accelerometer", action="store_true", help="raw specific force (+1 g at rest): g is removed")
+    im.add_argument("--moving-average", type=int, default=1, help="moving average over N samples (odd; thesis 77)")
+    im.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass before segmenting, Hz")
+    im.add_argument("--threshold-g", type=float, default=1.5, help="smallest impact peak, g (default 1.5)")
+    im.add_argument("--end", choices=("1g", "dv-match"), default="1g",
+                    help="end of the impact: a_z back at 1 g (default) or the half-sine Δv match")
+    _common(im)
+    im.set_defaults(func=cmd_impacts)
+
+    ss = sub.add_parser("sea-state", help="seeded synthetic impact sequence and deck record (Savitsky & Brown)")
+    ss.add_argument("--craft", default="frisc", help="frisc (default) or knrm")
+    ss.add_argument("--speed-kn", type=float, required=True)
+    ss.add_argument("--hs-m", type=float, required=True, help="significant wave height H1/3, m")
+    ss.add_argument("--tp-s", type=float, help="modal period, s (default 4√Hs + 2)")
+    ss.add_argument("--heading-deg", type=float, default=180.0, help="wave heading, 180 = head seas")
+    ss.add_argument("--p-slam", type=float, default=0.5, help="probability of a slam per encounter")
+    ss.add_argument("--spectrum", choices=("pm", "jonswap"), default="pm")
+    ss.add_argument("--duration-s", type=float, required=True)
+    ss.add_argument("--seed", type=int, required=True)
+    _common(ss)
+    ss.set_defaults(func=cmd_sea_state)
 
     fe = sub.add_parser("fem", help="the reference FEM solver (fem_reference) on a structure TOML file")
     fsub = fe.add_subparsers(dest="fem_cmd", required=True)

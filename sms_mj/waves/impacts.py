@@ -1,0 +1,164 @@
+"""Conditioning and segmentation of deck acceleration records (thesis section 4.1, 4.3.1).
+
+Conditioning (optional, in this order): moving average over N samples (the thesis: 77 points
+at 5 kHz), zero-phase Butterworth low-pass (10, 20 or 60 Hz in the thesis; fourth order run
+forwards and backwards), and the FFT amplitude spectrum that guides the cut-off (figure 4.3).
+
+Segmentation of each impact (section 4.3.1):
+
+* an impact is a local maximum of a_z above ``threshold`` (default 1.5 g), at least 0.5 s from
+  a larger one;
+* start t_s: the vertical-velocity minimum before the peak, i.e. the last upward zero
+  crossing of a_z before it (v̇ = a);
+* end t_e: the first time after the peak where a_z has fallen back to ``end_level``
+  (default 1 g, "approximately 1.0 g" in the text); with a fore-aft channel, the end is
+  moved earlier to where the fore-aft deceleration (a_x < 0) of the impact has decayed to
+  10 % of its extreme, if that comes first (the second cue of Coe et al. [7]);
+* per impact: peak, duration T = t_e − t_s, Δv = ∫ a_z dt over [t_s, t_e] (trapezoid on the
+  samples, the crossings interpolated), the half-sine with the same peak and duration and its
+  Δv error 100·(2 a_p T/π − Δv)/Δv (table 4.1's last column).
+
+Times are linearly interpolated between samples.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import signal
+
+from .. import G
+from ..errors import InputError
+from .pulses import halfsine_dv
+
+MIN_SEPARATION_S = 0.5
+
+
+def moving_average(a, n):
+    """Centred moving average over n samples (n odd ≥ 1), same length (edges shrink the window)."""
+    if n < 1 or n % 2 == 0:
+        raise InputError(f"--moving-average {n}: accepted an odd number of samples ≥ 1")
+    if n == 1:
+        return np.asarray(a, dtype=float).copy()
+    c = np.concatenate([[0.0], np.cumsum(a)])
+    h = n // 2
+    i = np.arange(len(a))
+    lo, hi = np.maximum(0, i - h), np.minimum(len(a), i + h + 1)
+    return (c[hi] - c[lo]) / (hi - lo)
+
+
+def lowpass(a, fs, cutoff_hz, order=4):
+    """Zero-phase Butterworth low-pass (sosfiltfilt).  a: (n,) at fs Hz."""
+    if not 0 < cutoff_hz < fs / 2:
+        raise InputError(f"--lowpass-hz {cutoff_hz}: accepted 0 < f < {fs / 2:g} Hz (half the sampling rate)")
+    return signal.sosfiltfilt(signal.butter(order, cutoff_hz, fs=fs, output="sos"), a)
+
+
+def spectrum(a, fs):
+    """One-sided FFT amplitude spectrum (f Hz (m,), |A| m/s² (m,)) of a record."""
+    a = np.asarray(a, dtype=float)
+    A = np.abs(np.fft.rfft(a - a.mean())) * 2 / len(a)
+    return np.fft.rfftfreq(len(a), 1 / fs), A
+
+
+def _crossing(t, a, i0, i1, level):
+    """Interpolated time between samples i0 and i1 = i0 ± 1 where a crosses level."""
+    a0, a1 = a[i0], a[i1]
+    if a1 == a0:
+        return t[i1]
+    return t[i0] + (level - a0) / (a1 - a0) * (t[i1] - t[i0])
+
+
+def _integral(t, a, ts, te):
+    """∫_{ts}^{te} a dt on the piecewise-linear interpolant."""
+    inside = (t > ts) & (t < te)
+    tt = np.concatenate([[ts], t[inside], [te]])
+    aa = np.interp(tt, t, a)
+    return float(np.sum(0.5 * (aa[1:] + aa[:-1]) * np.diff(tt)))
+
+
+def segment(t, az, *, ax=None, threshold=1.5 * G, end_level=G, min_separation_s=MIN_SEPARATION_S, end="1g"):
+    """Impacts of a deck record.  t (n,) s uniform; az, ax (n,) m/s² (kinematic).
+
+    end: ``"1g"`` (the rule above) or ``"dv-match"`` (the thesis' trial and error made
+    exact: the end on the falling flank where the half-sine of the same peak and duration has
+    the measured Δv; the 1 g rule where no such point exists before a_z turns negative).
+
+    Returns a list of dicts: t_start, t_end, t_peak (s), peak_g, duration_ms, dv_m_s,
+    halfsine_dv_m_s, halfsine_dv_error_pct, end_cue ("1 g", "fore-aft" or "dv-match").
+    """
+    fs = (len(t) - 1) / (t[-1] - t[0])
+    idx, _ = signal.find_peaks(az, height=threshold, distance=max(1, int(min_separation_s * fs)))
+    out = []
+    for k in idx:
+        up = np.flatnonzero((az[:k] < 0) & (az[1:k + 1] >= 0))
+        if up.size == 0:
+            continue  # no free fall before this peak in the record: its start is unknown
+        i = up[-1]
+        ts = _crossing(t, az, i, i + 1, 0.0)
+        down = np.flatnonzero((az[k:-1] > end_level) & (az[k + 1:] <= end_level))
+        if down.size == 0:
+            continue  # the record ends inside the impact
+        j = k + down[0]
+        te = _crossing(t, az, j, j + 1, end_level)
+        cue = "1 g"
+        if ax is not None:
+            seg = slice(int(np.searchsorted(t, ts)), int(np.searchsorted(t, te)) + 1)
+            axs = ax[seg]
+            if axs.size and axs.min() < 0:
+                m = int(np.argmin(axs))
+                rel = np.flatnonzero(axs[m:] >= 0.1 * axs[m])
+                if rel.size:
+                    te_x = t[seg][m + rel[0]]
+                    if ts < te_x < te:
+                        te, cue = float(te_x), "fore-aft"
+        peak = float(az[k])
+        if end == "dv-match":
+            te_m = _dv_match_end(t, az, k, ts, peak)
+            if te_m is not None:
+                te, cue = te_m, "dv-match"
+        elif end != "1g":
+            raise InputError(f"--end {end!r}: accepted '1g' or 'dv-match'")
+        T = te - ts
+        dv = _integral(t, az, ts, te)
+        dv_hs = halfsine_dv(peak, T)
+        out.append({"t_start": float(ts), "t_end": float(te), "t_peak": float(t[k]), "peak_g": peak / G,
+                    "duration_ms": 1000 * T, "dv_m_s": dv, "halfsine_dv_m_s": dv_hs,
+                    "halfsine_dv_error_pct": 100 * (dv_hs - dv) / dv, "end_cue": cue})
+    return out
+
+
+def _dv_match_end(t, az, k, ts, peak):
+    """First time after the peak where 2 a_p (t − ts)/π − ∫_{ts}^{t} a_z changes sign upward."""
+    neg = np.flatnonzero(az[k:] < 0)
+    stop = k + (neg[0] if neg.size else len(az) - k - 1)
+    i0 = int(np.searchsorted(t, ts))
+    # cumulative trapezoid from the sample after ts
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (az[i0 + 1:stop + 1] + az[i0:stop]) * np.diff(t[i0:stop + 1]))])
+    first = 0.5 * (np.interp(ts, t, az) + az[i0]) * (t[i0] - ts)
+    meas = first + cum  # ∫_{ts}^{t_j} for j = i0..stop
+    g = 2 * peak * (t[i0:stop + 1] - ts) / np.pi - meas
+    j0 = k - i0
+    flips = np.flatnonzero((g[j0:-1] < 0) & (g[j0 + 1:] >= 0))
+    if flips.size == 0:
+        return None
+    j = j0 + flips[0]
+    return float(t[i0 + j] + (0 - g[j]) / (g[j + 1] - g[j]) * (t[i0 + j + 1] - t[i0 + j]))
+
+
+def cut_record(t, az, impacts):
+    """The record with everything outside the impact phases set to zero (the "cut-off record"
+    of figure 4.10)."""
+    keep = np.zeros(len(t), bool)
+    for im in impacts:
+        keep |= (t >= im["t_start"]) & (t <= im["t_end"])
+    return np.where(keep, az, 0.0)
+
+
+def halfsine_record(t, impacts):
+    """Half-sine approximation of every impact on the record's time axis (figure 4.10)."""
+    a = np.zeros(len(t))
+    for im in impacts:
+        T = im["t_end"] - im["t_start"]
+        s = t - im["t_start"]
+        on = (s >= 0) & (s <= T)
+        a[on] = im["peak_g"] * G * np.sin(np.pi * s[on] / T)
+    return a

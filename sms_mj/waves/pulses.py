@@ -1,0 +1,50 @@
+"""Deck acceleration pulses (kinematic acceleration, m/s², + up; 0 at rest, −g in free fall).
+
+* half-sine (eq. 4.5): a = a_p sin(π t/T) on [0, T], Δv = 2 a_p T/π;
+* composite pulse: the half-sine alone drops what the thesis found half-sines miss — the free
+  fall before the impact and the buoyancy/lift phase after it (figure 4.8, section 4.3.3).
+  Phases, each parameterised::
+
+      free fall   a = −g·f_ff           for t_ff before the impact
+      impact      a = a_p sin(π t/T)    on [0, T]
+      lift        a = a_lift (1 − s/t_lift)   for s = t − T in [0, t_lift] (a decaying ramp)
+
+  With ``t_ff = None`` the free fall lasts until the cycle's velocity change is zero:
+  g f_ff t_ff = 2 a_p T/π + a_lift t_lift/2 (the craft leaves and re-enters the water at the
+  same vertical speed, so records built of such cycles do not drift).
+* the eight design pulses of table 4.5.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import G
+
+# Table 4.5: (peak g, duration ms); Δv follows from eq. 4.5
+DESIGN_PULSES = ((2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100))
+
+
+def halfsine_dv(peak, duration):
+    """Δv = 2 a_p T/π (eq. 4.5), m/s, for peak (m/s²) and duration (s)."""
+    return 2.0 * peak * duration / math.pi
+
+
+def composite_pulse(t, *, peak, duration, a_lift=0.5 * G, t_lift=0.3, ff_fraction=1.0, t_ff=None, start=0.0):
+    """Composite pulse a(t) (m/s²) at times t (n,) s; the impact starts at ``start`` (s).
+
+    Returns (a (n,), t_ff used (s)).  Before the free fall and after the lift a = 0.
+    """
+    if peak <= 0 or duration <= 0:
+        raise ValueError(f"peak {peak} and duration {duration} must be > 0")
+    if t_ff is None:
+        t_ff = (halfsine_dv(peak, duration) + 0.5 * a_lift * t_lift) / (G * ff_fraction)
+    t = np.asarray(t, dtype=float)
+    s = t - start
+    a = np.zeros_like(t)
+    a = np.where((s >= -t_ff) & (s < 0), -G * ff_fraction, a)
+    a = np.where((s >= 0) & (s <= duration), peak * np.sin(math.pi * np.clip(s, 0, duration) / duration), a)
+    lift = (s > duration) & (s <= duration + t_lift)
+    a = np.where(lift, a_lift * (1 - (s - duration) / t_lift), a)
+    return a, t_ff

@@ -1,0 +1,65 @@
+"""`sms-mj impacts` and `sms-mj sea-state`: the issue's keys, files, bad input (exit 2)."""
+import json
+
+import numpy as np
+import pytest
+
+from sms_mj import G
+from sms_mj.cli import main
+from sms_mj.waves.pulses import composite_pulse
+
+IMPACT_KEYS = {"t_start", "t_end", "peak_g", "duration_ms", "dv_m_s", "halfsine_dv_error_pct"}
+
+
+def run(argv, capsys):
+    rc = main(argv)
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def deck_csv(tmp_path):
+    t = np.arange(0, 6, 1 / 2000.0)
+    az = np.zeros_like(t)
+    for t0, pk, T in ((1.5, 2.3, 0.2267), (3.5, 1.8, 0.0917), (5.0, 2.3, 0.0933)):
+        a, _ = composite_pulse(t, peak=pk * G, duration=T, start=t0, t_lift=0.2)
+        az = np.where(a != 0, a, az)
+    p = tmp_path / "deck.csv"
+    p.write_text("t,az\n" + "\n".join(f"{x:.6f},{y / G:.9g}" for x, y in zip(t, az)))
+    return p
+
+
+def test_impacts_keys_and_files(tmp_path, capsys):
+    rc, out, _ = run(["impacts", "--record", str(deck_csv(tmp_path)), "--units", "g", "--json", "--end", "dv-match",
+                      "--out", str(tmp_path / "o")], capsys)
+    d = json.loads(out)
+    assert rc == 0 and len(d["impacts"]) == 3
+    assert IMPACT_KEYS <= set(d["impacts"][0])
+    assert [round(i["duration_ms"], 0) for i in d["impacts"]] == [227, 92, 93]
+    assert {p.name for p in (tmp_path / "o").iterdir()} == {"impacts.json", "impacts.csv", "spectrum.csv"}
+
+
+def test_sea_state_keys_and_record(tmp_path, capsys):
+    argv = "sea-state --craft frisc --speed-kn 35 --hs-m 1.0 --duration-s 600 --seed 1 --json".split()
+    rc, out, _ = run(argv + ["--out", str(tmp_path)], capsys)
+    d = json.loads(out)
+    assert rc == 0 and {"impact_rate_per_min", "mean_peak_g", "a1_10_g"} <= set(d)
+    assert (tmp_path / "deck.csv").read_text().startswith("t,az\n")
+    rc2, out2, _ = run(argv, capsys)
+    d2 = json.loads(out2)
+    assert d2["a1_10_g"] == d["a1_10_g"] and d2["impact_rate_per_min"] == d["impact_rate_per_min"]
+    # the written deck record is a valid input of `impacts`, which finds the impacts back
+    rc, out, _ = run(["impacts", "--record", str(tmp_path / "deck.csv"), "--json", "--end", "dv-match"], capsys)
+    assert rc == 0 and abs(len(json.loads(out)["impacts"]) - d["impacts"]) <= 0.1 * d["impacts"]
+
+
+@pytest.mark.parametrize("argv,match", [
+    ("sea-state --craft yacht --speed-kn 35 --hs-m 1 --duration-s 60 --seed 1", "--craft 'yacht'"),
+    ("sea-state --speed-kn -3 --hs-m 1 --duration-s 60 --seed 1", "--speed-kn -3"),
+    ("impacts --record {deck} --lowpass-hz 5000", "--lowpass-hz 5000"),
+    ("impacts --record {deck} --moving-average 6", "--moving-average 6"),
+    ("impacts --record nope.csv", "no such file"),
+])
+def test_bad_input(tmp_path, capsys, argv, match):
+    argv = argv.replace("{deck}", str(deck_csv(tmp_path))).split() + ["--out", str(tmp_path / "o")]
+    rc, _, err = run(argv, capsys)
+    assert rc == 2 and match in err and not (tmp_path / "o").exists()

@@ -1,0 +1,58 @@
+"""Synthetic sea states: reproducible, the encounter rate and the A1/10 of the model."""
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import trapezoid
+
+from sms_mj import G
+from sms_mj.errors import InputError
+from sms_mj.waves import seastate as ss
+
+
+def test_savitsky_brown_by_hand():
+    """Eq. of Savitsky & Brown written out in feet, knots and pounds for the frisc craft."""
+    c = ss.CRAFTS["frisc"]
+    L, b, h = c.L / 0.3048, c.b / 0.3048, 1.0 / 0.3048
+    cd = (c.mass / 0.45359237) / (64 * b ** 3)
+    ref = 0.0104 * (h / b + 0.084) * (c.trim_deg / 4) * (5 / 3 - c.deadrise_deg / 30) * (30 / math.sqrt(L)) ** 2 * (L / b) / cd
+    n, warn = ss.savitsky_brown(c, 30.0, 1.0)
+    assert n == pytest.approx(ref, rel=1e-12) and warn == []
+    _, warn = ss.savitsky_brown(c, 45.0, 1.0)
+    assert any("V_k/√L" in w for w in warn)
+
+
+def test_reproducible_and_seeded():
+    c = ss.CRAFTS["frisc"]
+    a = ss.impact_sequence(c, speed_kn=30, hs_m=1.0, duration_s=300, seed=7)
+    b = ss.impact_sequence(c, speed_kn=30, hs_m=1.0, duration_s=300, seed=7)
+    d = ss.impact_sequence(c, speed_kn=30, hs_m=1.0, duration_s=300, seed=8)
+    for x, y in zip(a[:3], b[:3]):
+        assert np.array_equal(x, y)
+    assert not np.array_equal(a[1], d[1])
+
+
+def test_rate_and_a1_10_follow_the_model():
+    """Over 4 h: impacts/min = p·(1/E[T_e]) with E[T_e] from the spectrum by quadrature, and
+    the sample A1/10 equals Savitsky–Brown's n_cg (the exponential model's defining property)."""
+    c = ss.CRAFTS["frisc"]
+    dur, p, U = 4 * 3600.0, 0.5, 30 * 0.514444
+    times, peaks, durs, st = ss.impact_sequence(c, speed_kn=30, hs_m=1.5, tp_s=6.0, duration_s=dur, seed=3, p_slam=p)
+    assert st["savitsky_brown_a1_10_g"] > 1.5 + 0.3  # well above the detection threshold
+    w = np.linspace(0.2, 6.0, 200001)
+    pdf = ss.spectrum_pdf(w, 1.5, 6.0)
+    we = w + w * w * U / G
+    mean_te = trapezoid(pdf * 2 * np.pi / we, w) / trapezoid(pdf, w)
+    assert st["impact_rate_per_min"] == pytest.approx(60 * p / mean_te, rel=0.03)
+    assert st["a1_10_g"] == pytest.approx(st["savitsky_brown_a1_10_g"], rel=0.03)
+    assert np.all((durs >= 0.1) & (durs <= 0.45))
+    # the largest peaks come with the shortest impacts (figure 4.6)
+    assert np.corrcoef(peaks, durs)[0, 1] < -0.5
+
+
+def test_bad_input():
+    c = ss.CRAFTS["frisc"]
+    with pytest.raises(InputError, match="--speed-kn"):
+        ss.impact_sequence(c, speed_kn=-1, hs_m=1, duration_s=10, seed=1)
+    with pytest.raises(InputError, match="heading"):
+        ss.impact_sequence(c, speed_kn=30, hs_m=1, duration_s=10, seed=1, heading_deg=20)
