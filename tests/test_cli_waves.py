@@ -63,3 +63,12 @@ def test_bad_input(tmp_path, capsys, argv, match):
     argv = argv.replace("{deck}", str(deck_csv(tmp_path))).split() + ["--out", str(tmp_path / "o")]
     rc, _, err = run(argv, capsys)
     assert rc == 2 and match in err and not (tmp_path / "o").exists()
+
+
+def test_halfsine_study_cli(tmp_path, capsys):
+    rc, out, _ = run(["halfsine-study", "--fn-hz", "2", "--json", "--out", str(tmp_path)], capsys)
+    d = json.loads(out)
+    assert rc == 0 and "synthetic" in d["record"] and len(d["rows"]) == 3
+    assert {p.name for p in tmp_path.iterdir()} == {"halfsine_study.json", "halfsine_study.csv", "synthetic-knrm.csv"}
+    rc, _, err = run(["halfsine-study", "--fn-hz", "50"], capsys)
+    assert rc == 2 and "--fn-hz 50" in err
