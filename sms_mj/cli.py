@@ -311,6 +311,22 @@ def cmd_impacts(a):
     _emit(a, out, "\n".join(lines))
 
 
+def cmd_sweep(a):
+    from . import sweep
+
+    if a.workers is not None and not 1 <= a.workers <= 1024:
+        raise InputError(f"--workers {a.workers}: accepted 1–1024")
+    if a.scheduler and a.workers:
+        raise InputError("--workers and --scheduler: give one (the cluster has its own workers)")
+    spec = sweep.load(a.file)
+    s = sweep.run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, progress=not a.json)
+    text = (f"{s['runs']} runs ({s['runs_this_call']} now), {s['impacts']} impacts, {s['wall_s']:.1f} s, "
+            f"{s['impacts_per_s']:.1f} impacts/s; results in {a.out}")
+    for row in s["table"]:
+        text += "\n  " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items())
+    _emit(a, s, text)
+
+
 def cmd_halfsine_study(a):
     from .injury.records import read_seat_record
     from .io import write_csv, write_json
@@ -598,6 +614,14 @@ def parser():
                     help="end of the impact: a_z back at 1 g (default) or the half-sine Δv match")
     _common(im)
     im.set_defaults(func=cmd_impacts)
+
+    sw = sub.add_parser("sweep", help="Monte Carlo sweep over settings, sea states and seeds (TOML file)")
+    sw.add_argument("file", type=Path)
+    sw.add_argument("--out", type=Path, required=True, help="results directory (resumable)")
+    sw.add_argument("--workers", type=int, help="local worker processes (default: all cores)")
+    sw.add_argument("--scheduler", help="Dask distributed scheduler address, e.g. tcp://host:8786")
+    sw.add_argument("--json", action="store_true", help="print the summary as JSON, no progress bar")
+    sw.set_defaults(func=cmd_sweep)
 
     hv = sub.add_parser("halfsine-study", help="validity of the half-sine (section 4.3.2) and the composite pulse")
     hv.add_argument("--record", type=Path, help="deck record CSV (default: a SYNTHETIC record after table 4.1)")

@@ -1,0 +1,368 @@
+"""Monte Carlo sweeps over seat settings, sea states and seeds (issue "sweeps").
+
+Sweep file, schema ``sms-mj-sweep/1`` (TOML)::
+
+    schema = "sms-mj-sweep/1"
+    model = "sdof"              # a registered model (sms_mj.models.MODELS)
+    duration_s = 120.0          # sea time simulated per run, s
+    seed = 1                    # master seed
+    design = "grid"             # "grid": every combination; "random": `samples` draws
+    samples = 10                # random design only
+    repeats = 1                 # seeds per design point
+    [params]                    # model parameters: a list = grid axis, {min, max} = random range
+    fn_hz = [1.0, 2.0]
+    [sea]                       # craft, speed_kn, hs_m, tp_s, p_slam: values or lists (grid axes)
+    craft = "frisc"
+    speed_kn = [30.0, 35.0]
+    hs_m = 1.0
+    [exposure]                  # ISO 2631-5 / EU scenario (defaults: the case study)
+    age = 24
+    sex = "male"
+
+Each run has its own seed from ``numpy.random.SeedSequence(seed).spawn`` in design order, so
+its results do not depend on the number of workers or the scheduler.  A run simulates the
+seat through its impact sequence (:mod:`sms_mj.waves.seastate`) one window at a time —
+impacts closer than the settling time share a window — and checks at each window's end that
+the seat has settled (relative speed < 1 cm/s and spring within 1 mm of its static length);
+a window that has not settled is extended (up to 4 s more) and flagged if it still moves.
+Per impact: peak seat and deck accelerations, transmissibility, DRI, extreme spring length,
+bottoming events, the settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk
+on the whole seat record (zero between windows, where the deck is at rest).
+
+Results stream to ``OUT/runs/run-NNNNN.parquet`` (impact rows) and ``run-NNNNN.json`` (run row),
+each written to a temporary name and renamed: a run is done when its JSON exists, so a
+killed sweep restarted with the same command runs only the missing ones.  At the end the
+rows are gathered into ``impacts.parquet`` and ``runs.parquet`` and summarised.
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import os
+import sys
+import time
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from . import G
+from .errors import InputError
+
+SCHEMA = "sms-mj-sweep/1"
+TOP = {"schema", "model", "duration_s", "seed", "design", "samples", "repeats", "params", "sea", "exposure"}
+SEA_KEYS = {"craft", "speed_kn", "hs_m", "tp_s", "p_slam"}
+PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
+
+
+def load(path):
+    """Parse and check a sweep file; returns the spec dict with the run list."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"sweep file {path}: no such file")
+    try:
+        d = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"sweep file {path}: not valid TOML ({e})") from None
+    return parse(d, str(path))
+
+
+def parse(d, source="<sweep>"):
+    from .models import MODELS
+
+    def err(table, key, msg):
+        return InputError(f"{source}, {table}, key {key!r}: {msg}")
+
+    for k in d:
+        if k not in TOP:
+            raise err("top level", k, f"unknown key; accepted {', '.join(sorted(TOP))}")
+    if d.get("schema") != SCHEMA:
+        raise err("top level", "schema", f"must be {SCHEMA!r}")
+    model = d.get("model", "sdof")
+    if model not in MODELS:
+        raise err("top level", "model", f"unknown model {model!r}; accepted {', '.join(MODELS)}")
+    duration = d.get("duration_s", 60.0)
+    if not isinstance(duration, (int, float)) or not 5.0 <= duration <= 86400:
+        raise err("top level", "duration_s", f"accepted 5–86400 s (got {duration!r})")
+    design = d.get("design", "grid")
+    if design not in ("grid", "random"):
+        raise err("top level", "design", "accepted 'grid' or 'random'")
+    samples, repeats = d.get("samples", 10), d.get("repeats", 1)
+    for k, v in (("samples", samples), ("repeats", repeats)):
+        if not isinstance(v, int) or not 1 <= v <= 100000:
+            raise err("top level", k, f"accepted a whole number 1–100000 (got {v!r})")
+    sea = d.get("sea", {})
+    for k in sea:
+        if k not in SEA_KEYS:
+            raise err("[sea]", k, f"unknown key; accepted {', '.join(sorted(SEA_KEYS))}")
+    sea = {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0, "tp_s": None, "p_slam": 0.5, **sea}
+    params = d.get("params", {})
+    seed = d.get("seed", 1)
+    if not isinstance(seed, int) or seed < 0:
+        raise err("top level", "seed", "accepted a whole number ≥ 0")
+    exposure = d.get("exposure", {})
+    from .injury.iso2631_5 import Exposure
+
+    try:
+        Exposure(**exposure)
+    except TypeError as e:
+        raise err("[exposure]", "?", f"{e}") from None
+
+    def axis(v):
+        return list(v) if isinstance(v, list) else [v]
+
+    sea_axes = {k: axis(v) for k, v in sea.items()}
+    rng = np.random.default_rng(seed)
+    points = []
+    if design == "grid":
+        grid = {k: axis(v) for k, v in params.items()}
+        for combo in itertools.product(*grid.values()):
+            points.append(dict(zip(grid, combo)))
+    else:
+        for _ in range(samples):
+            pt = {}
+            for k, v in params.items():
+                if isinstance(v, dict):
+                    if set(v) != {"min", "max"} or not v["min"] <= v["max"]:
+                        raise err("[params]", k, "a random range is {min = a, max = b} with a ≤ b")
+                    pt[k] = float(rng.uniform(v["min"], v["max"]))
+                else:
+                    pt[k] = axis(v)[int(rng.integers(len(axis(v))))]
+            points.append(pt)
+    runs = []
+    for pt in points:
+        for sea_combo in itertools.product(*sea_axes.values()):
+            sea_pt = dict(zip(sea_axes, sea_combo))
+            for rep in range(repeats):
+                runs.append({"params": pt, "sea": sea_pt, "repeat": rep})
+    seeds = np.random.SeedSequence(seed).spawn(len(runs))
+    for i, (r, s) in enumerate(zip(runs, seeds)):
+        r["run"] = i
+        r["seed"] = int(s.generate_state(1, dtype=np.uint64)[0] % (2 ** 63))
+    # build one model per distinct parameter set now, so bad parameters fail before any run
+    from .models import build
+
+    for pt in points:
+        build(model, **pt)
+    return {"source": source, "model": model, "duration_s": float(duration), "exposure": exposure, "runs": runs}
+
+
+def _windows(times, durations, ffs, duration_s):
+    """Group impacts into simulation windows: [start, end] s and the impact indices in each."""
+    out = []
+    for i, (t0, d, ff) in enumerate(zip(times, durations, ffs)):
+        start, end = t0 - ff - PRE_S, t0 + d + POST_S
+        if out and start <= out[-1][1]:
+            out[-1][1] = max(out[-1][1], end)
+            out[-1][2].append(i)
+        else:
+            out.append([max(start, 0.0), end, [i]])
+    for w in out:
+        w[1] = min(w[1], duration_s)
+    return out
+
+
+def run_one(spec, run):
+    """Simulate one run; returns (impact rows list, run row dict)."""
+    from .deck import DeckExcitation
+    from .injury import dri as dri_mod
+    from .injury.iso2631_5 import Exposure
+    from .injury.records import SeatRecord
+    from .injury.report import seat_metrics
+    from .models import build
+    from .simulate import simulate
+    from .waves import seastate
+    from .waves.pulses import composite_pulse
+
+    t_run = time.perf_counter()
+    sea = run["sea"]
+    craft = seastate.CRAFTS[sea["craft"]]
+    times, peaks, durs, st = seastate.impact_sequence(
+        craft, speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"], duration_s=spec["duration_s"],
+        seed=run["seed"], p_slam=sea["p_slam"])
+    model = build(spec["model"], **run["params"])
+    fs = 1000.0
+    full_t = np.arange(0.0, spec["duration_s"], 1.0 / fs)
+    seat_az = np.zeros_like(full_t)
+    ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
+    rows = []
+    static_len = None
+    for w0, w1, idx in _windows(times, durs, ffs, spec["duration_s"]):
+        settled = False
+        extra = 0.0
+        while True:
+            t = np.arange(w0, w1 + extra, 1.0 / fs)
+            az = np.zeros_like(t)
+            for i in idx:
+                a, _ = composite_pulse(t, peak=peaks[i], duration=durs[i], start=times[i])
+                az = np.where(a != 0, a, az)
+            res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False)
+            L = res.lengths[:, 0]
+            if static_len is None:
+                static_len = float(L[0])
+            v_end = float(np.abs(res.seat_rel_vel[-1]).max())
+            settled = v_end < 0.01 and abs(float(L[-1]) - static_len) < 1e-3
+            if settled or extra >= 4.0 * EXTEND_S - 1e-9:
+                break
+            extra += EXTEND_S
+        seat = res.seat_acc[:, 2]
+        deck = res.deck["az"]
+        tt = res.t + t[0]
+        k0 = int(round(t[0] * fs))
+        seg = np.interp(np.arange(k0, min(k0 + int((tt[-1] - t[0]) * fs) + 1, len(full_t))) / fs, tt, seat)
+        seat_az[k0:k0 + len(seg)] = seg
+        bounds = [t[0]] + [0.5 * (times[a] + times[b]) for a, b in zip(idx[:-1], idx[1:])] + [tt[-1] + 1e-9]
+        dri_t = dri_mod.dri_history(seat, res.dt)
+        for n, i in enumerate(idx):
+            m = (tt >= bounds[n]) & (tt < bounds[n + 1])
+            ps, pd = float(seat[m].max()), float(deck[m].max())
+            rows.append({"run": run["run"], "impact": int(i), "t_s": float(times[i]),
+                         "deck_peak_g": pd / G, "duration_ms": float(durs[i] * 1000),
+                         "seat_peak_g": ps / G, "transmissibility": ps / pd if pd > 0 else float("nan"),
+                         "dri": float(max(dri_t[m].max(), 0.0)),
+                         "min_spring_length_m": float(L[m].min()), "max_spring_length_m": float(L[m].max()),
+                         "bottoming_events": int(sum(1 for e in res.events if e["kind"] == "hard"
+                                                     and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
+                         "settled": bool(settled)})
+    run_row = {"run": run["run"], "seed": run["seed"], "repeat": run["repeat"], **{f"param_{k}": v for k, v in run["params"].items()},
+               **{f"sea_{k}": v for k, v in sea.items() if v is not None}, "impacts": len(rows),
+               "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
+               "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
+               "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
+               "unsettled_windows": sum(not r["settled"] for r in rows)}
+    if rows:
+        rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
+        m, _ = seat_metrics(rec, Exposure(**spec["exposure"]), windows=[(0, len(full_t))])
+        i1, i5 = m["iso2631_1"], m["iso2631_5"]
+        run_row.update({"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "Sed_MPa": i5["Sed_MPa"],
+                        "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]})
+    run_row["wall_s"] = time.perf_counter() - t_run
+    return rows, run_row
+
+
+def _write_run(out, rows, run_row):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    d = out / "runs"
+    d.mkdir(parents=True, exist_ok=True)
+    name = f"run-{run_row['run']:05d}"
+    tmp = d / f".{name}.parquet.tmp{os.getpid()}"
+    table = pa.Table.from_pylist(rows) if rows else pa.table({"run": pa.array([], pa.int64())})
+    pq.write_table(table, tmp)
+    os.replace(tmp, d / f"{name}.parquet")
+    tmpj = d / f".{name}.json.tmp{os.getpid()}"
+    tmpj.write_text(json.dumps({k: v for k, v in run_row.items() if k != "wall_s"}, sort_keys=True))
+    os.replace(tmpj, d / f"{name}.json")  # the JSON last: its presence marks the run done
+
+
+def _worker(spec, run, out):
+    rows, run_row = run_one(spec, run)
+    _write_run(Path(out), rows, run_row)
+    return run_row["run"], len(rows), run_row["wall_s"]
+
+
+def run_sweep(spec, out, *, workers=None, scheduler=None, progress=True):
+    """Run the missing runs of ``spec`` into directory ``out``; returns the summary dict."""
+    out = Path(out)
+    done = {int(p.stem.split("-")[1]) for p in (out / "runs").glob("run-*.json")} if (out / "runs").exists() else set()
+    todo = [r for r in spec["runs"] if r["run"] not in done]
+    t0 = time.perf_counter()
+    n_imp = 0
+    bar = _Progress(len(todo), enabled=progress and sys.stderr.isatty())
+    if todo:
+        if scheduler:
+            from distributed import Client, as_completed
+
+            with Client(scheduler) as client:
+                futs = [client.submit(_worker, spec, r, str(out), pure=False) for r in todo]
+                for f in as_completed(futs):
+                    _, n, _ = f.result()
+                    n_imp += n
+                    bar.step(n)
+        else:
+            workers = workers or os.cpu_count() or 1
+            if workers == 1:
+                for r in todo:
+                    _, n, _ = _worker(spec, r, str(out))
+                    n_imp += n
+                    bar.step(n)
+            else:
+                from concurrent.futures import ProcessPoolExecutor, as_completed as done_iter
+
+                with ProcessPoolExecutor(max_workers=workers) as ex:
+                    futs = [ex.submit(_worker, spec, r, str(out)) for r in todo]
+                    for f in done_iter(futs):
+                        _, n, _ = f.result()
+                        n_imp += n
+                        bar.step(n)
+    bar.close()
+    wall = time.perf_counter() - t0
+    return _gather(spec, out, wall, len(todo), n_imp)
+
+
+def _gather(spec, out, wall, ran, n_imp):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    runs = [json.loads((out / "runs" / f"run-{r['run']:05d}.json").read_text()) for r in spec["runs"]]
+    tables = [pq.read_table(out / "runs" / f"run-{r['run']:05d}.parquet") for r in spec["runs"]]
+    tables = [t for t in tables if t.num_rows]
+    impacts = pa.concat_tables(tables) if tables else pa.table({"run": pa.array([], pa.int64())})
+    _atomic_parquet(impacts, out / "impacts.parquet")
+    _atomic_parquet(pa.Table.from_pylist(runs), out / "runs.parquet")
+    summary = {"sweep": spec["source"], "model": spec["model"], "runs": len(runs), "impacts": int(impacts.num_rows),
+               "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
+               "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
+               "table": _table(runs)}
+    tmp = out / f".summary.json.tmp{os.getpid()}"
+    tmp.write_text(json.dumps(summary, indent=2))
+    os.replace(tmp, out / "summary.json")
+    return summary
+
+
+def _atomic_parquet(table, path):
+    import pyarrow.parquet as pq
+
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    pq.write_table(table, tmp)
+    os.replace(tmp, path)
+
+
+def _table(runs):
+    """Mean of the run metrics per design point (parameters and sea state)."""
+    keys = sorted({k for r in runs for k in r if k.startswith(("param_", "sea_"))})
+    groups = {}
+    for r in runs:
+        groups.setdefault(tuple(r.get(k) for k in keys), []).append(r)
+    rows = []
+    for key, rs in groups.items():
+        row = dict(zip(keys, key))
+        for m in ("impacts", "max_seat_peak_g", "bottoming_rate", "R", "R_modified", "probability_modified"):
+            vals = [r[m] for r in rs if r.get(m) is not None]
+            row[m] = float(np.mean(vals)) if vals else None
+        row["runs"] = len(rs)
+        rows.append(row)
+    return rows
+
+
+class _Progress:
+    def __init__(self, total, enabled):
+        self.total, self.enabled, self.n, self.imp, self.t0 = total, enabled, 0, 0, time.perf_counter()
+
+    def step(self, impacts):
+        self.n += 1
+        self.imp += impacts
+        if not self.enabled:
+            return
+        el = time.perf_counter() - self.t0
+        rate = self.imp / el if el > 0 else 0.0
+        left = el / self.n * (self.total - self.n)
+        sys.stderr.write(f"\r{self.n}/{self.total} runs, {self.imp} impacts, {rate:.1f} impacts/s, "
+                         f"{math.ceil(left)} s left   ")
+        sys.stderr.flush()
+
+    def close(self):
+        if self.enabled:
+            sys.stderr.write("\n")

@@ -1,0 +1,120 @@
+"""Sweeps: reproducible whatever the workers or scheduler, resumable after a kill, windowed
+simulation equal to one continuous run, bad sweep files refused."""
+import json
+import re
+import subprocess
+import sys
+import time
+
+import pyarrow.parquet as pq
+import pytest
+
+from sms_mj import G, sweep
+from sms_mj.cli import main
+from sms_mj.deck import DeckExcitation
+from sms_mj.models import build
+from sms_mj.simulate import simulate
+from sms_mj.waves import seastate
+
+SWEEP = '''schema = "sms-mj-sweep/1"
+model = "sdof"
+duration_s = {dur}
+seed = 5
+repeats = {rep}
+[params]
+fn_hz = [1.5, 2.5]
+[sea]
+speed_kn = 35.0
+hs_m = 1.0
+'''
+
+
+def write(tmp_path, dur=20.0, rep=1, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(SWEEP.format(dur=dur, rep=rep))
+    return p
+
+
+def tables(out):
+    return pq.read_table(out / "impacts.parquet"), pq.read_table(out / "runs.parquet")
+
+
+def test_same_results_for_any_worker_count_and_dask(tmp_path, capsys):
+    f = write(tmp_path)
+    assert main(["sweep", str(f), "--out", str(tmp_path / "w1"), "--workers", "1", "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert {"runs", "impacts", "wall_s", "impacts_per_s"} <= set(s) and s["runs"] == 2 and s["impacts"] > 0
+    assert main(["sweep", str(f), "--out", str(tmp_path / "w2"), "--workers", "2", "--json"]) == 0
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        assert main(["sweep", str(f), "--out", str(tmp_path / "dk"), "--scheduler", cluster.scheduler_address,
+                     "--json"]) == 0
+    capsys.readouterr()
+    a = tables(tmp_path / "w1")
+    for other in ("w2", "dk"):
+        b = tables(tmp_path / other)
+        assert a[0].equals(b[0]) and a[1].equals(b[1])
+
+
+def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
+    f = write(tmp_path, dur=15.0, rep=3)  # 6 runs
+    out = tmp_path / "o"
+    cmd = [sys.executable, "-m", "sms_mj.cli", "sweep", str(f), "--out", str(out), "--workers", "1", "--json"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list((out / "runs").glob("run-*.json")) if (out / "runs").exists() else []) < 2:
+        time.sleep(0.05)
+    p.kill()
+    p.wait()
+    done_before = len(list((out / "runs").glob("run-*.json")))
+    assert 2 <= done_before < 6
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["runs"] == 6 and s["runs_this_call"] == 6 - done_before
+    imp, runs = tables(out)
+    assert sorted(runs.column("run").to_pylist()) == list(range(6))
+    pairs = list(zip(imp.column("run").to_pylist(), imp.column("impact").to_pylist()))
+    assert len(pairs) == len(set(pairs))
+    ref = tmp_path / "ref"
+    assert main(["sweep", str(f), "--out", str(ref), "--workers", "1", "--json"]) == 0
+    assert tables(ref)[0].equals(imp)
+
+
+def test_windowed_simulation_equals_continuous(tmp_path):
+    """The per-impact seat peaks of the windowed run equal those of one continuous simulation
+    of the whole deck record (the seat settles between windows, so windows are exact)."""
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 20.0, "seed": 9,
+                        "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+    run = spec["runs"][0]
+    rows, _ = sweep.run_one(spec, run)
+    assert rows and all(r["settled"] for r in rows)
+    times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
+                                                     duration_s=20.0, seed=run["seed"])
+    t, az = seastate.deck_record(times, peaks, durs, 20.0)
+    res = simulate(build("sdof", fn_hz=2.0), DeckExcitation(az=az, t=t), duration=20.0, record_bodies=False)
+    for r in rows:
+        m = (res.t > r["t_s"] - 0.2) & (res.t < r["t_s"] + 0.7)
+        assert r["seat_peak_g"] == pytest.approx(res.seat_acc[m, 2].max() / G, rel=2e-3)
+
+
+def test_windows_merge_close_impacts():
+    w = sweep._windows([1.0, 1.5, 10.0], [0.2, 0.2, 0.2], [0.3, 0.3, 0.3], 20.0)
+    assert [x[2] for x in w] == [[0, 1], [2]]
+
+
+@pytest.mark.parametrize("text,match", [
+    ('schema = "sms-mj-sweep/1"\ncolour = 1\n', "key 'colour': unknown key"),
+    ('schema = "x"\n', "key 'schema'"),
+    ('schema = "sms-mj-sweep/1"\nmodel = "chair"\n', "unknown model 'chair'"),
+    ('schema = "sms-mj-sweep/1"\nduration_s = 1.0\n', "duration_s"),
+    ('schema = "sms-mj-sweep/1"\n[params]\nfn_hz = -2.0\n', "fn_hz"),
+    ('schema = "sms-mj-sweep/1"\n[sea]\nwind = 3\n', r"\[sea\], key 'wind'"),
+])
+def test_bad_sweep_file(tmp_path, capsys, text, match):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    rc = main(["sweep", str(f), "--out", str(tmp_path / "o")])
+    assert rc == 2 and re.search(match, capsys.readouterr().err)
+    assert not (tmp_path / "o").exists()
