@@ -137,8 +137,10 @@ def test_gas_transition_is_c1_and_reaches_isentropic_law(p):
     stiff = gas_spring.gas_spring_stiffness
     kref = p["gamma"] * f_iso / (s * (1 - d)) + p["k_stop"]
     for b in (lm, base + s * (1 + d)):
-        # C¹: the analytic slope from both sides of the zone boundary agrees
-        e = 1e-12 * s
+        # C¹: the analytic slope from both sides of the zone boundary agrees.  The slope itself
+        # has a kink there (of order F/w² with w the transition width), so the two sides are
+        # probed within 1e-12·w of the boundary, not 1e-12·s (a narrow transition failed that)
+        e = 1e-12 * 2 * d * s
         assert abs(stiff(b - e, **p) - stiff(b + e, **p)) <= 1e-6 * kref
         # and the analytic slope is the derivative of the force (inside the zones)
         w = 2 * d * s
