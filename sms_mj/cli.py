@@ -318,13 +318,42 @@ def cmd_sweep(a):
         raise InputError(f"--workers {a.workers}: accepted 1–1024")
     if a.scheduler and a.workers:
         raise InputError("--workers and --scheduler: give one (the cluster has its own workers)")
+    if a.rerun_worst < 0:
+        raise InputError(f"--rerun-worst {a.rerun_worst}: accepted ≥ 0")
     spec = sweep.load(a.file)
     s = sweep.run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, progress=not a.json)
+    if a.rerun_worst:
+        import pyarrow.parquet as pq
+
+        imp = pq.read_table(a.out / "impacts.parquet").to_pylist()
+        worst = sorted(imp, key=lambda r: -r["seat_peak_g"])[: a.rerun_worst]
+        s["reruns"] = [sweep.rerun_impact(spec, r["run"], r["impact"],
+                                          Path("logs") / f"sweep-run{r['run']:05d}-impact{r['impact']:04d}.rrd")
+                       for r in worst]
     text = (f"{s['runs']} runs ({s['runs_this_call']} now), {s['impacts']} impacts, {s['wall_s']:.1f} s, "
             f"{s['impacts_per_s']:.1f} impacts/s; results in {a.out}")
     for row in s["table"]:
         text += "\n  " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items())
     _emit(a, s, text)
+
+
+def cmd_recommend(a):
+    from . import sweep
+
+    spec = sweep.load(a.file)
+    s = sweep.run_sweep(spec, a.out, workers=a.workers, progress=not a.json)
+    recs = sweep.recommend(spec, s, a.param)
+    out = {"sweep": spec["source"], "param": a.param, "recommendations": recs}
+    lines = []
+    for r in recs:
+        where = ", ".join(f"{k.split('_', 1)[1]}={v}" for k, v in r.items() if k.startswith(("param_", "sea_")))
+        if r["setting"] is None:
+            lines.append(f"{where}: no setting avoids bottoming")
+        else:
+            m = r["risk_margin"]
+            lines.append(f"{where}: {a.param} = {r['setting']} (R_mod {r['R_modified']:.3f}, P {100 * r['probability_modified']:.1f} %"
+                         + (f", margin ΔR {m:.3f})" if m is not None else ")"))
+    _emit(a, out, "\n".join(lines))
 
 
 def cmd_halfsine_study(a):
@@ -621,7 +650,17 @@ def parser():
     sw.add_argument("--workers", type=int, help="local worker processes (default: all cores)")
     sw.add_argument("--scheduler", help="Dask distributed scheduler address, e.g. tcp://host:8786")
     sw.add_argument("--json", action="store_true", help="print the summary as JSON, no progress bar")
+    sw.add_argument("--rerun-worst", type=int, default=0, metavar="N",
+                    help="re-simulate the N impacts with the highest seat peaks into logs/*.rrd")
     sw.set_defaults(func=cmd_sweep)
+
+    rc = sub.add_parser("recommend", help="the setting that minimises the modified risk without bottoming")
+    rc.add_argument("file", type=Path, help="sweep file (run, or resumed, into --out)")
+    rc.add_argument("--out", type=Path, required=True)
+    rc.add_argument("--param", required=True, help="the swept setting to choose (e.g. the gas pressure setting)")
+    rc.add_argument("--workers", type=int)
+    rc.add_argument("--json", action="store_true")
+    rc.set_defaults(func=cmd_recommend)
 
     hv = sub.add_parser("halfsine-study", help="validity of the half-sine (section 4.3.2) and the composite pulse")
     hv.add_argument("--record", type=Path, help="deck record CSV (default: a SYNTHETIC record after table 4.1)")

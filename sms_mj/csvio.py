@@ -1,4 +1,4 @@
-"""Numeric CSV records with a time column: one reader for deck and seat records."""
+"""Numeric records with a time column, CSV or Parquet: one reader for deck and seat records."""
 from __future__ import annotations
 
 import csv
@@ -14,7 +14,8 @@ def read_time_table(path, *, accept, accepted_text, units="si"):
 
     accept(name) → True for the columns to keep, False for known columns to skip, None
     for unknown ones (refused).  Returns (columns in header order, dict name → (n,) array).
-    Raises :class:`InputError` naming the file, line and column for a missing file,
+    A ``.parquet`` file is read with pyarrow and checked the same way (rows counted as lines
+    from 2).  Raises :class:`InputError` naming the file, line and column for a missing file,
     unknown or repeated columns, non-numbers, NaN/inf and non-increasing time.
     """
     path = Path(path)
@@ -22,8 +23,11 @@ def read_time_table(path, *, accept, accepted_text, units="si"):
         raise InputError(f"--units {units!r}: accepted 'si' or 'g'")
     if not path.is_file():
         raise InputError(f"record {path}: no such file")
-    with path.open(newline="") as fh:
-        rows = list(csv.reader(fh))
+    if path.suffix.lower() in (".parquet", ".pq"):
+        rows = _parquet_rows(path)
+    else:
+        with path.open(newline="") as fh:
+            rows = list(csv.reader(fh))
     if not rows:
         raise InputError(f"record {path}: empty file (expected a header line with t and any of {accepted_text})")
     header = [h.strip() for h in rows[0]]
@@ -58,3 +62,16 @@ def read_time_table(path, *, accept, accepted_text, units="si"):
         raise InputError(f"record {path}: needs at least two samples")
     names = [header[i] for i in keep]
     return names, {header[i]: np.array([d[i] for d in data]) for i in keep}
+
+
+def _parquet_rows(path):
+    """A Parquet table as header + rows of strings, so that it goes through the same checks
+    (and messages: "line" counts rows from 2 as in the CSV) as a CSV file."""
+    import pyarrow.parquet as pq
+
+    try:
+        table = pq.read_table(path)
+    except Exception as e:  # pyarrow raises several types for a broken file
+        raise InputError(f"record {path}: not a readable Parquet file ({e})") from None
+    cols = [table.column(n).to_pylist() for n in table.column_names]
+    return [list(table.column_names)] + [[repr(v) if v is not None else "nan" for v in row] for row in zip(*cols)]

@@ -315,11 +315,120 @@ def _gather(spec, out, wall, ran, n_imp):
     summary = {"sweep": spec["source"], "model": spec["model"], "runs": len(runs), "impacts": int(impacts.num_rows),
                "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
-               "table": _table(runs)}
+               "table": _table(runs), "plots": _plots(runs, impacts, out)}
     tmp = out / f".summary.json.tmp{os.getpid()}"
     tmp.write_text(json.dumps(summary, indent=2))
     os.replace(tmp, out / "summary.json")
     return summary
+
+
+def _plots(runs, impacts, out):
+    """Risk and bottoming rate against the first swept parameter per sea state, and the
+    exceedance curve of seat peaks per value of that parameter.  Returns the PNG names."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    pkeys = sorted({k for r in runs for k in r if k.startswith("param_")})
+    skeys = sorted({k for r in runs for k in r if k.startswith("sea_")})
+    if not pkeys or not runs:
+        return []
+    x = pkeys[0]
+    names = []
+    table = _table(runs)
+    for metric, fname, label in (("R_modified", "risk_vs_setting.png", "modified ISO 2631-5 risk factor R"),
+                                 ("bottoming_rate", "bottoming_rate.png", "share of impacts that bottom")):
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for sea in sorted({tuple(r.get(k) for k in skeys) for r in table}, key=str):
+            pts = sorted((r[x], r[metric]) for r in table if tuple(r.get(k) for k in skeys) == sea
+                         and r.get(metric) is not None)
+            if pts:
+                ax.plot(*zip(*pts), "o-", label=", ".join(f"{k[4:]}={v}" for k, v in zip(skeys, sea) if k != "sea_craft"))
+        ax.set_xlabel(x[6:])
+        ax.set_ylabel(label)
+        ax.grid(True)
+        ax.legend(fontsize=7)
+        _save(fig, out / fname)
+        names.append(fname)
+    if impacts.num_rows:
+        by_run = {r["run"]: r.get(x) for r in runs}
+        peaks = np.array(impacts.column("seat_peak_g").to_pylist())
+        vals = np.array([by_run[r] for r in impacts.column("run").to_pylist()], dtype=object)
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for v in sorted(set(vals.tolist()), key=str):
+            pk = np.sort(peaks[vals == v])[::-1]
+            ax.semilogy(pk, np.arange(1, len(pk) + 1) / len(pk), label=f"{x[6:]}={v}")
+        ax.set_xlabel("seat peak acceleration [g]")
+        ax.set_ylabel("exceedance probability [-]")
+        ax.grid(True, which="both")
+        ax.legend(fontsize=7)
+        _save(fig, out / "exceedance.png")
+        names.append("exceedance.png")
+    return names
+
+
+def _save(fig, path):
+    import matplotlib.pyplot as plt
+
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def recommend(spec, summary, param):
+    """Per group of the other parameters and the sea state: the value of ``param`` with the
+    lowest mean modified risk among those whose impacts never bottomed, and the margin (the
+    risk of the next such value minus the best, and the best value's bottoming-free spread)."""
+    key = f"param_{param}"
+    table = summary["table"]
+    if not table or key not in table[0]:
+        raise InputError(f"--param {param!r}: not a swept parameter of {spec['source']}; "
+                         f"swept: {', '.join(k[6:] for k in (table[0] if table else {}) if k.startswith('param_'))}")
+    others = [k for k in table[0] if (k.startswith("param_") and k != key) or k.startswith("sea_")]
+    groups = {}
+    for r in table:
+        groups.setdefault(tuple(r.get(k) for k in others), []).append(r)
+    out = []
+    for g, rows in groups.items():
+        ok = sorted((r for r in rows if r["bottoming_rate"] == 0 and r.get("R_modified") is not None),
+                    key=lambda r: r["R_modified"])
+        rec = {**dict(zip(others, g))}
+        if not ok:
+            rec.update({"setting": None, "reason": "every setting bottomed"})
+        else:
+            best = ok[0]
+            rec.update({"setting": best[key], "R_modified": best["R_modified"],
+                        "probability_modified": best["probability_modified"],
+                        "risk_margin": (ok[1]["R_modified"] - best["R_modified"]) if len(ok) > 1 else None,
+                        "bottoming_free_settings": [r[key] for r in ok]})
+        out.append(rec)
+    return out
+
+
+def rerun_impact(spec, run_id, impact, path):
+    """Simulate impact ``impact`` of run ``run_id`` alone and write its rerun recording."""
+    from .deck import DeckExcitation
+    from .models import build
+    from .recording import write_recording
+    from .simulate import simulate
+    from .waves import seastate
+    from .waves.pulses import composite_pulse
+
+    run = spec["runs"][run_id]
+    sea = run["sea"]
+    times, peaks, durs, _ = seastate.impact_sequence(
+        seastate.CRAFTS[sea["craft"]], speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"],
+        duration_s=spec["duration_s"], seed=run["seed"], p_slam=sea["p_slam"])
+    ff = composite_pulse(np.zeros(1), peak=peaks[impact], duration=durs[impact])[1]
+    t = np.arange(max(times[impact] - ff - PRE_S, 0.0), times[impact] + durs[impact] + POST_S, 1e-3)
+    az, _ = composite_pulse(t, peak=peaks[impact], duration=durs[impact], start=times[impact])
+    model = build(spec["model"], **run["params"])
+    res = simulate(model, DeckExcitation(az=az, t=t - t[0], label=f"run {run_id} impact {impact}"),
+                   duration=float(t[-1] - t[0]))
+    write_recording(res, path)
+    return str(path)
 
 
 def _atomic_parquet(table, path):

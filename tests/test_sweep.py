@@ -118,3 +118,20 @@ def test_bad_sweep_file(tmp_path, capsys, text, match):
     rc = main(["sweep", str(f), "--out", str(tmp_path / "o")])
     assert rc == 2 and re.search(match, capsys.readouterr().err)
     assert not (tmp_path / "o").exists()
+
+
+def test_recommend_plots_and_rerun(tmp_path, capsys, monkeypatch):
+    f = write(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(f), "--out", str(tmp_path / "o"), "--workers", "1", "--json", "--rerun-worst", "1"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert set(s["plots"]) == {"risk_vs_setting.png", "bottoming_rate.png", "exceedance.png"}
+    (rrd,) = s["reruns"]
+    assert (tmp_path / rrd).stat().st_size > 0
+    assert main(["recommend", str(f), "--out", str(tmp_path / "o"), "--param", "fn_hz", "--json"]) == 0
+    (rec,) = json.loads(capsys.readouterr().out)["recommendations"]
+    runs = pq.read_table(tmp_path / "o" / "runs.parquet").to_pylist()
+    best = min((r for r in runs if r["bottoming_rate"] == 0), key=lambda r: r["R_modified"])
+    assert rec["setting"] == best["param_fn_hz"]
+    assert main(["recommend", str(f), "--out", str(tmp_path / "o"), "--param", "zeta"]) == 2
+    assert "not a swept parameter" in capsys.readouterr().err

@@ -62,3 +62,22 @@ def test_resample_keeps_band_and_rejects_alias():
     # an irrational ratio takes the Butterworth + spline path
     w = resample(np.sin(2 * np.pi * 5 * t), fs * np.sqrt(2) / 1.4142, 160.0)
     assert len(w) > 600
+
+
+def test_parquet_record_equals_csv(tmp_path):
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    t = np.arange(0, 0.01, 0.001)
+    az = np.sin(t * 100)
+    (tmp_path / "r.csv").write_text("t,az\n" + "\n".join(f"{float(a)!r},{float(b)!r}" for a, b in zip(t, az)))
+    pq.write_table(pa.table({"t": t, "az": az}), tmp_path / "r.parquet")
+    a = read_seat_record(tmp_path / "r.csv")
+    b = read_seat_record(tmp_path / "r.parquet")
+    assert np.array_equal(a.t, b.t) and np.array_equal(a.channels["az"], b.channels["az"])
+    pq.write_table(pa.table({"t": t, "az": np.where(t > 0.005, np.nan, az)}), tmp_path / "bad.parquet")
+    with pytest.raises(InputError, match="line 8, column az"):
+        read_seat_record(tmp_path / "bad.parquet")
+    (tmp_path / "broken.parquet").write_text("not parquet")
+    with pytest.raises(InputError, match="not a readable Parquet file"):
+        read_seat_record(tmp_path / "broken.parquet")
