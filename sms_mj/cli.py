@@ -356,6 +356,34 @@ def cmd_recommend(a):
     _emit(a, out, "\n".join(lines))
 
 
+def cmd_design_pulses(a):
+    from .waves.pulses import DESIGN_PULSES, halfsine_dv
+
+    rows = [{"peak_g": pk, "duration_ms": ms, "dv_m_s": halfsine_dv(pk * G, ms / 1000)} for pk, ms in DESIGN_PULSES]
+    out = {"pulses": rows, "g_m_s2": G}
+    if a.out:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        from .io import atomic_write, write_json
+
+        T, P = np.meshgrid(np.linspace(50, 500, 200), np.linspace(1, 12, 200))
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        cs = ax.contour(T, P, halfsine_dv(P * G, T / 1000), levels=np.arange(1, 16))
+        ax.clabel(cs, fmt="%.0f m/s", fontsize=7)
+        ax.plot([r["duration_ms"] for r in rows], [r["peak_g"] for r in rows], "ko", label="table 4.5")
+        ax.set_xlabel("impact duration [ms]")
+        ax.set_ylabel("peak acceleration [g]")
+        ax.set_title("Δv = 2 a_p T / π (eq. 4.5)")
+        ax.legend()
+        atomic_write(a.out / "dv_contours.png", lambda p: fig.savefig(p, format="png", dpi=110))
+        plt.close(fig)
+        write_json(a.out / "design_pulses.json", out)
+    _emit(a, out, "\n".join(f"{r['peak_g']} g, {r['duration_ms']} ms: Δv {r['dv_m_s']:.3f} m/s" for r in rows))
+
+
 def cmd_halfsine_study(a):
     from .injury.records import read_seat_record
     from .io import write_csv, write_json
@@ -661,6 +689,10 @@ def parser():
     rc.add_argument("--workers", type=int)
     rc.add_argument("--json", action="store_true")
     rc.set_defaults(func=cmd_recommend)
+
+    dp = sub.add_parser("design-pulses", help="the design pulses of table 4.5 and the Δv contours of figure 4.16")
+    _common(dp)
+    dp.set_defaults(func=cmd_design_pulses)
 
     hv = sub.add_parser("halfsine-study", help="validity of the half-sine (section 4.3.2) and the composite pulse")
     hv.add_argument("--record", type=Path, help="deck record CSV (default: a SYNTHETIC record after table 4.1)")

@@ -29,6 +29,12 @@ Per impact: peak seat and deck accelerations, transmissibility, DRI, extreme spr
 bottoming events, the settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk
 on the whole seat record (zero between windows, where the deck is at rest).
 
+A deck record can drive the sweep instead (``[sea] record = "deck.csv"`` or ``.parquet``,
+``units``, ``mode = "replay"`` or ``"bootstrap"``): replay runs the record as it is; the
+block bootstrap cuts it into impact cycles (midpoint to midpoint between the impacts found by
+:func:`sms_mj.waves.impacts.segment`) and draws cycles with replacement, seeded per run,
+until ``duration_s`` is filled, so that impacts are never cut.
+
 Results stream to ``OUT/runs/run-NNNNN.parquet`` (impact rows) and ``run-NNNNN.json`` (run row),
 each written to a temporary name and renamed: a run is done when its JSON exists, so a
 killed sweep restarted with the same command runs only the missing ones.  At the end the
@@ -52,7 +58,7 @@ from .errors import InputError
 
 SCHEMA = "sms-mj-sweep/1"
 TOP = {"schema", "model", "duration_s", "seed", "design", "samples", "repeats", "params", "sea", "exposure"}
-SEA_KEYS = {"craft", "speed_kn", "hs_m", "tp_s", "p_slam"}
+SEA_KEYS = {"craft", "speed_kn", "hs_m", "tp_s", "p_slam", "record", "units", "mode"}
 PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
 
 
@@ -96,7 +102,21 @@ def parse(d, source="<sweep>"):
     for k in sea:
         if k not in SEA_KEYS:
             raise err("[sea]", k, f"unknown key; accepted {', '.join(sorted(SEA_KEYS))}")
-    sea = {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0, "tp_s": None, "p_slam": 0.5, **sea}
+    if "record" in sea:
+        rec = Path(sea["record"])
+        if not rec.is_absolute():
+            rec = Path(source).parent / rec
+        from .injury.records import read_seat_record
+
+        read_seat_record(rec, units=sea.get("units", "si"))  # refuse a bad record now, naming it
+        if sea.get("mode", "replay") not in ("replay", "bootstrap"):
+            raise err("[sea]", "mode", "accepted 'replay' or 'bootstrap'")
+        sea = {"record": str(rec), "units": sea.get("units", "si"), "mode": sea.get("mode", "replay")}
+    else:
+        for k in ("units", "mode"):
+            if k in sea:
+                raise err("[sea]", k, "only with record = \"deck.csv\"")
+        sea = {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0, "tp_s": None, "p_slam": 0.5, **sea}
     params = d.get("params", {})
     seed = d.get("seed", 1)
     if not isinstance(seed, int) or seed < 0:
@@ -172,31 +192,24 @@ def run_one(spec, run):
     from .injury.report import seat_metrics
     from .models import build
     from .simulate import simulate
-    from .waves import seastate
-    from .waves.pulses import composite_pulse
 
     t_run = time.perf_counter()
     sea = run["sea"]
-    craft = seastate.CRAFTS[sea["craft"]]
-    times, peaks, durs, st = seastate.impact_sequence(
-        craft, speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"], duration_s=spec["duration_s"],
-        seed=run["seed"], p_slam=sea["p_slam"])
+    source = _deck_source(spec, run)
+    times, durs, ffs, st = source["times"], source["durations"], source["free_fall"], source["stats"]
     model = build(spec["model"], **run["params"])
     fs = 1000.0
-    full_t = np.arange(0.0, spec["duration_s"], 1.0 / fs)
+    duration = source["duration_s"]
+    full_t = np.arange(0.0, duration, 1.0 / fs)
     seat_az = np.zeros_like(full_t)
-    ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
     rows = []
     static_len = None
-    for w0, w1, idx in _windows(times, durs, ffs, spec["duration_s"]):
+    for w0, w1, idx in _windows(times, durs, ffs, duration):
         settled = False
         extra = 0.0
         while True:
-            t = np.arange(w0, w1 + extra, 1.0 / fs)
-            az = np.zeros_like(t)
-            for i in idx:
-                a, _ = composite_pulse(t, peak=peaks[i], duration=durs[i], start=times[i])
-                az = np.where(a != 0, a, az)
+            t = np.arange(w0, min(w1 + extra, duration), 1.0 / fs)
+            az = source["signal"](t, idx)
             res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False)
             L = res.lengths[:, 0]
             if static_len is None:
@@ -226,7 +239,7 @@ def run_one(spec, run):
                                                      and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
                          "settled": bool(settled)})
     run_row = {"run": run["run"], "seed": run["seed"], "repeat": run["repeat"], **{f"param_{k}": v for k, v in run["params"].items()},
-               **{f"sea_{k}": v for k, v in sea.items() if v is not None}, "impacts": len(rows),
+               **{f"sea_{k}": v for k, v in sea.items() if v is not None and k != "units"}, "impacts": len(rows),
                "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
                "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
                "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
@@ -239,6 +252,63 @@ def run_one(spec, run):
                         "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]})
     run_row["wall_s"] = time.perf_counter() - t_run
     return rows, run_row
+
+
+def _deck_source(spec, run):
+    """Impact times, durations, free-fall lengths (s) and a window signal for one run."""
+    from .waves import seastate
+    from .waves.pulses import composite_pulse
+
+    sea = run["sea"]
+    if "record" not in sea:
+        craft = seastate.CRAFTS[sea["craft"]]
+        times, peaks, durs, st = seastate.impact_sequence(
+            craft, speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"], duration_s=spec["duration_s"],
+            seed=run["seed"], p_slam=sea["p_slam"])
+        ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
+
+        def signal(t, idx):
+            az = np.zeros_like(t)
+            for i in idx:
+                a, _ = composite_pulse(t, peak=peaks[i], duration=durs[i], start=times[i])
+                az = np.where(a != 0, a, az)
+            return az
+
+        return {"times": times, "durations": durs, "free_fall": ffs, "stats": st, "signal": signal,
+                "duration_s": spec["duration_s"]}
+    from .injury.records import read_seat_record
+    from .waves import impacts as wi
+
+    rec = read_seat_record(sea["record"], units=sea["units"])
+    t0, az0 = rec.t - rec.t[0], rec.get("az")
+    if sea["mode"] == "bootstrap":
+        found = wi.segment(t0, az0)
+        if len(found) < 2:
+            raise InputError(f"{sea['record']}: the bootstrap needs at least two impacts in the record")
+        mids = [0.0] + [0.5 * (a["t_end"] + b["t_start"]) for a, b in zip(found[:-1], found[1:])] + [float(t0[-1])]
+        cycles = [(mids[i], mids[i + 1]) for i in range(len(found))]
+        rng = np.random.default_rng(run["seed"])
+        pieces, total = [], 0.0
+        while total < spec["duration_s"]:
+            a, b = cycles[int(rng.integers(len(cycles)))]
+            m = (t0 >= a) & (t0 < b)
+            pieces.append(az0[m])
+            total += m.sum() * rec.dt
+        az0 = np.concatenate(pieces)
+        t0 = np.arange(len(az0)) * rec.dt
+    found = wi.segment(t0, az0)
+    times = np.array([f["t_start"] for f in found])
+    durs = np.array([f["t_end"] - f["t_start"] for f in found])
+    ffs = [0.7] * len(found)  # the record carries its own free fall: take 0.7 s of it into each window
+
+    def signal(t, idx):
+        return np.interp(t, t0, az0, left=0.0, right=0.0)
+
+    peaks = np.array([f["peak_g"] for f in found])
+    dur = float(t0[-1])
+    top = np.sort(peaks)[::-1][: max(1, len(peaks) // 10)] if len(peaks) else np.zeros(1)
+    st = {"impact_rate_per_min": 60 * len(found) / dur, "a1_10_g": float(top.mean())}
+    return {"times": times, "durations": durs, "free_fall": ffs, "stats": st, "signal": signal, "duration_s": dur}
 
 
 def _write_run(out, rows, run_row):

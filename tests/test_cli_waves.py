@@ -72,3 +72,13 @@ def test_halfsine_study_cli(tmp_path, capsys):
     assert {p.name for p in tmp_path.iterdir()} == {"halfsine_study.json", "halfsine_study.csv", "synthetic-knrm.csv"}
     rc, _, err = run(["halfsine-study", "--fn-hz", "50"], capsys)
     assert rc == 2 and "--fn-hz 50" in err
+
+
+def test_design_pulses(tmp_path, capsys):
+    rc, out, _ = run(["design-pulses", "--json", "--out", str(tmp_path)], capsys)
+    d = json.loads(out)
+    assert rc == 0 and len(d["pulses"]) == 8
+    # table 4.5, third column (the thesis evaluates eq. 4.5 with g = 9.81)
+    assert [round(p["dv_m_s"] * 9.81 / G, 3) for p in d["pulses"]] == [1.249, 3.747, 3.747, 7.494, 7.807, 7.494,
+                                                                       6.558, 4.996]
+    assert (tmp_path / "dv_contours.png").stat().st_size > 0

@@ -135,3 +135,30 @@ def test_recommend_plots_and_rerun(tmp_path, capsys, monkeypatch):
     assert rec["setting"] == best["param_fn_hz"]
     assert main(["recommend", str(f), "--out", str(tmp_path / "o"), "--param", "zeta"]) == 2
     assert "not a swept parameter" in capsys.readouterr().err
+
+
+def test_record_replay_equals_synthetic_and_bootstrap_keeps_impacts(tmp_path):
+    """A sweep replaying the deck record of a synthetic run finds the same impacts and the same
+    seat peaks; the block bootstrap is seeded (same seed, same run) and never cuts an impact."""
+    syn = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4,
+                       "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+    rows_syn, _ = sweep.run_one(syn, syn["runs"][0])
+    times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
+                                                     duration_s=30.0, seed=syn["runs"][0]["seed"])
+    t, az = seastate.deck_record(times, peaks, durs, 30.0)
+    rec = tmp_path / "deck.csv"
+    rec.write_text("t,az\n" + "\n".join(f"{float(a):.6f},{float(b):.10g}" for a, b in zip(t, az)))
+    rep = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4,
+                       "params": {"fn_hz": 2.0}, "sea": {"record": str(rec)}})
+    rows_rep, _ = sweep.run_one(rep, rep["runs"][0])
+    assert len(rows_rep) == len(rows_syn)
+    for a, b in zip(rows_syn, rows_rep):
+        assert b["t_s"] == pytest.approx(a["t_s"], abs=2e-3)
+        assert b["seat_peak_g"] == pytest.approx(a["seat_peak_g"], rel=2e-3)
+    boot = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4, "repeats": 2,
+                        "params": {"fn_hz": 2.0}, "sea": {"record": str(rec), "mode": "bootstrap"}})
+    r0, _ = sweep.run_one(boot, boot["runs"][0])
+    r0b, _ = sweep.run_one(boot, boot["runs"][0])
+    assert r0 == r0b
+    deck_peaks = {round(p / G, 3) for p in peaks}
+    assert {round(r["deck_peak_g"], 3) for r in r0} <= deck_peaks  # whole impacts, drawn from the record
