@@ -22,6 +22,9 @@ Schema ``sms-mj-structure/1`` (every table and key; SI units throughout)::
                       rtol, atol, start = "static" | "undeformed", lowpass_hz
     [modes]           count, about = "static" | "undeformed"
     [output]          nodes = [...] (nodes reported in paths and time series)
+    [seat]            seat_node = "C" (where the seat acceleration is measured), spring = name
+                      of the main spring element (its extreme lengths are reported); read by
+                      the MuJoCo compiler (sms_mj.models.from_structure), ignored by the FEM
 
 Element types and their properties (see each module's docstring for the law):
 
@@ -67,7 +70,7 @@ ELEMENT_TYPES = {
 DAMPERS = {"damper", "damper-linear"}
 
 TOP_KEYS = {"schema", "name", "description", "gravity", "node", "element", "mass", "load", "excitation",
-            "static", "dynamic", "modes", "output"}
+            "static", "dynamic", "modes", "output", "seat"}
 SETTINGS = {
     "static": {"control": ("load", "arc-length"), "steps": ("count", 10), "tol": ("positive", 1e-10),
                "max_iter": ("count", 30), "arc_length": ("positive", None), "max_steps": ("count", 500),
@@ -109,6 +112,7 @@ class Structure:
     excitation: dict | None
     settings: dict
     output_nodes: list = field(default_factory=list)
+    seat: dict = field(default_factory=dict)
 
     def node_index(self, name):
         return self.node_names.index(name)
@@ -264,13 +268,21 @@ def parse(data, source="<structure>"):
                 out[k] = ctx.number(f"[{table}]", k, given[k], knd) if k in given else default
         settings[table] = out
 
+    seat = {}
+    if "seat" in data:
+        ctx.keys("[seat]", data["seat"], {"seat_node", "spring"}, required={"seat_node"})
+        seat = dict(data["seat"])
+        node_ref("[seat]", "seat_node", seat["seat_node"])
+        if "spring" in seat and seat["spring"] not in {n for g in groups for n in g.names}:
+            raise ctx.err("[seat]", "spring", f"unknown element {seat['spring']!r}")
+
     output_nodes = []
     if "output" in data:
         ctx.keys("[output]", data["output"], {"nodes"}, required=set())
         output_nodes = [node_ref("[output]", "nodes", n) for n in data["output"].get("nodes", [])]
 
     return Structure(source, data.get("name", Path(source).stem), names, X, np.array(fixed), groups, masses, loads,
-                     gravity, excitation, settings, output_nodes)
+                     gravity, excitation, settings, output_nodes, seat)
 
 
 def _excitation(ctx, ex, names, fixed, source):

@@ -28,10 +28,23 @@ def _model_args(p):
     p.add_argument("--zeta", type=float, help="sdof: damping ratio (default 1)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="any model parameter (SI units), repeatable")
+    p.add_argument("--seat", type=Path, help="a seat structure TOML (with a [seat] table), compiled to MuJoCo")
 
 
 def _build_model(a, *, extra=None):
     from .models import MODELS, build
+
+    if getattr(a, "seat", None) is not None:
+        from fem_reference import structure
+
+        from .models.from_structure import seat_from_structure
+
+        if a.param or a.fn_hz is not None or a.zeta is not None:
+            raise InputError("--seat takes its parameters from the file; --param/--fn-hz/--zeta do not apply")
+        st = structure.load(a.seat)
+        if not st.seat:
+            raise InputError(f"{a.seat}: no [seat] table (seat_node = \"...\" names where the seat is)")
+        return seat_from_structure(st, seat_node=st.seat["seat_node"])
 
     if a.model not in MODELS:
         raise InputError(f"--model {a.model!r} is unknown: accepted {', '.join(sorted(MODELS))}")
@@ -102,6 +115,8 @@ def cmd_simulate(a):
     from .io import write_csv, write_json
     from .simulate import simulate
 
+    if a.solver == "fem":
+        return _simulate_fem(a)
     model = _build_model(a)
     deck = _deck(a, model)
     if a.duration is not None:
@@ -140,6 +155,39 @@ def cmd_simulate(a):
     if "theta_start_deg" in s:
         text += f", θ {s['theta_start_deg']:.3f}° → {s['theta_end_deg']:.3f}°"
     _emit(a, s, text)
+
+
+def _simulate_fem(a):
+    """`simulate --seat FILE --solver fem`: the same file and pulse in the reference FEM."""
+    from fem_reference import assembly, dynamic, structure
+    from fem_reference.excitation import Channel, DeckMotion
+
+    if a.seat is None:
+        raise InputError("--solver fem needs --seat FILE.toml (the FEM runs structure files)")
+    if a.record is not None or a.drop or a.channel != "heave":
+        raise InputError("--solver fem: heave half-sine pulses only so far (--pulse half-sine --peak-g --duration-ms)")
+    s = structure.load(a.seat)
+    if not s.seat:
+        raise InputError(f"{a.seat}: no [seat] table")
+    deck_nodes = [i for i in range(len(s.node_names)) if s.fixed[i, 0] and s.fixed[i, 1]]
+    s.excitation = {"nodes": np.array(deck_nodes), "pivot": np.zeros(2), "units": "si"}
+    m = assembly.Model(s, dynamic=True)
+    duration = a.duration if a.duration is not None else a.duration_ms / 1000 + 2.0
+    motion = DeckMotion({"az": Channel("half-sine", peak=a.peak_g * G, duration=a.duration_ms / 1000, start=0.0)},
+                        [0.0, 0.0])
+    dt = a.dt or 5e-4
+    r = dynamic.simulate(m, motion, duration=duration, dt=dt, method="hht", lowpass_hz=a.lowpass_hz)
+    j = s.node_index(s.seat["seat_node"])
+    ay = r.qdd[:, 3 * j + 1]
+    k = int(np.argmax(ay))
+    out = {"solver": "fem", "structure": s.name, "peak_seat_accel_g": float(ay[k] / G), "time_of_peak_s": float(r.t[k]),
+           "peak_seat_accel_horizontal_g": float(np.max(np.abs(r.qdd[:, 3 * j])) / G),
+           "peak_deck_accel_g": a.peak_g, "transmissibility": float(ay[k] / G / a.peak_g), "dt_s": dt}
+    if s.seat.get("spring"):
+        L = r.lengths[s.seat["spring"]]
+        out.update(min_spring_length_m=float(L.min()), max_spring_length_m=float(L.max()))
+    _emit(a, out, f"{s.name} (FEM): peak seat acceleration {out['peak_seat_accel_g']:.3f} g at "
+                  f"{out['time_of_peak_s']:.3f} s, TF {out['transmissibility']:.4f}")
 
 
 def _simulation_metrics(a, res):
@@ -628,6 +676,8 @@ def parser():
     s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
     s.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass of accelerations, Hz")
     s.add_argument("--rerun", nargs="?", const="", help="write a rerun recording (default logs/<model>.rrd)")
+    s.add_argument("--solver", choices=("mujoco", "fem"), default="mujoco",
+                   help="with --seat: mujoco (default) or the reference FEM on the same file")
     s.add_argument("--metrics", action="store_true",
                    help="add the injury and exposure metrics of the seat acceleration (key 'metrics')")
     _exposure_args(s)

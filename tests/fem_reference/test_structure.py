@@ -56,6 +56,8 @@ def test_examples_parse(example):
     (lambda t: t + "x = [\n", "not valid TOML"),
     (lambda t: t + '[excitation]\nnodes = ["B"]\npulse = { peak_g = 1, duration_ms = 10 }\n',
      r"deck node 'B' must have u and v fixed"),
+    (lambda t: t + '[seat]\nseat_node = "Q"\n', r"\[seat\], key 'seat_node': unknown node 'Q'"),
+    (lambda t: t + '[seat]\nseat_node = "B"\nspring = "nope"\n', r"\[seat\], key 'spring': unknown element"),
 ])
 def test_bad_structure_refused(tmp_path, edit, match):
     p = write(tmp_path, edit(BASE))
