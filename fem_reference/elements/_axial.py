@@ -51,6 +51,13 @@ def from_force_law(X, q, F, dF):
     return f, K
 
 
+def law_internal(force_law, X, q, p):
+    """(f, K) of an element whose law is ``force_law(l, p) → (F, dF/dl, ...)``."""
+    _, l = chord(X, q)
+    F, dF = force_law(l, p)[:2]
+    return from_force_law(X, q, F, dF)
+
+
 def lumped_mass(X, total_mass):
     """Lumped mass (E.18/E.24): total_mass (ne,) kg split over the two nodes → (ne, 4, 4)."""
     return (0.5 * total_mass)[:, None, None] * np.eye(4)[None]

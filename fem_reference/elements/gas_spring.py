@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._axial import chord, from_force_law, lumped_mass
+from ._axial import chord, law_internal, lumped_mass
 
 DOFS = ("u", "v")
 REQUIRED = {"p0": "positive", "A0": "positive", "stroke": "positive", "gamma": "gamma",
@@ -43,12 +43,17 @@ def check(p, where):
     return None
 
 
-def _gas(ls, p):
+def _transition(p):
+    """(s, γ, p0·A0, L₋, w, F₋, F'₋) of the top-of-stroke cubic."""
     s, g = p["stroke"], p["gamma"]
     f0 = p["p0"] * p["A0"]
     lm, w = s * (1 - p["delta"]), 2 * s * p["delta"]
     fm = f0 * (s / lm) ** g
-    dfm = -g * fm / lm
+    return s, g, f0, lm, w, fm, -g * fm / lm
+
+
+def _gas(ls, p):
+    s, g, f0, lm, w, fm, dfm = _transition(p)
     t = np.clip((ls - lm) / w, 0.0, 1.0)
     safe = np.where(ls > 0, ls, np.nan)
     iso = f0 * (s / np.minimum(safe, lm)) ** g
@@ -61,11 +66,7 @@ def _gas(ls, p):
 
 def _gas_integral(ls, p):
     """Φ(L_s) = ∫_s^{L_s} F_gas."""
-    s, g = p["stroke"], p["gamma"]
-    f0 = p["p0"] * p["A0"]
-    lm, w = s * (1 - p["delta"]), 2 * s * p["delta"]
-    fm = f0 * (s / lm) ** g
-    dfm = -g * fm / lm
+    s, g, f0, lm, w, fm, dfm = _transition(p)
 
     def h(t):
         return fm * (t ** 4 / 2 - t ** 3 + t) + w * dfm * (t ** 4 / 4 - 2 * t ** 3 / 3 + t ** 2 / 2)
@@ -151,9 +152,7 @@ def force_law(l, p):
 
 
 def internal(X, q, p):
-    _, l = chord(X, q)
-    F, dF = force_law(l, p)
-    return from_force_law(X, q, F, dF)
+    return law_internal(force_law, X, q, p)
 
 
 def energy(X, q, p):

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._axial import chord, from_force_law, lumped_mass
+from ._axial import chord, law_internal, lumped_mass
 
 DOFS = ("u", "v")
 REQUIRED = {"k": "nonnegative"}
@@ -21,9 +21,7 @@ def force_law(l, p):
 
 
 def internal(X, q, p):
-    _, l = chord(X, q)
-    F, dF, _ = force_law(l, p)
-    return from_force_law(X, q, F, dF)
+    return law_internal(force_law, X, q, p)
 
 
 def energy(X, q, p):
