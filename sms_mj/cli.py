@@ -270,8 +270,18 @@ def cmd_modes(a):
     model = _build_model(a)
     nf = natural_frequencies(model)
     out = dict(model=model.name, **nf)
-    _emit(a, out, f"{model.name}: linearised {['%.4g' % f for f in nf['linearised_hz'][:3]]} Hz, "
-                  f"FFT {['%.4g' % f for f in nf['fft_hz'][:3]]} Hz")
+    text = (f"{model.name}: linearised {['%.4g' % f for f in nf['linearised_hz'][:3]]} Hz, "
+            f"FFT {['%.4g' % f for f in nf['fft_hz'][:3]]} Hz")
+    if getattr(a, "seat", None) is not None:
+        from fem_reference import assembly, modal, structure
+        from fem_reference.static import model_with_loads
+
+        st = structure.load(a.seat)
+        fm = assembly.Model(st)
+        fem = modal.modes(model_with_loads(fm, P=np.zeros(fm.ndof)), count=3).frequencies_hz.tolist()
+        out["frequencies_hz"] = {"mujoco_linearised": nf["linearised_hz"][:3], "fft": nf["fft_hz"][:3], "fem": fem}
+        text += f", FEM {['%.4g' % f for f in fem]} Hz (about the unloaded equilibrium, like the MuJoCo model)"
+    _emit(a, out, text)
 
 
 def _exposure_args(p):

@@ -78,3 +78,12 @@ def test_compiler_refusals(tmp_path):
             seat_from_structure(s, seat_node="C")
     rc = main(["simulate", "--seat", str(EX / "sdof.toml"), "--json"])
     assert rc == 2
+
+
+def test_modes_of_the_same_file_agree(capsys):
+    """First natural frequency: MuJoCo linearised, FFT of its free response and the FEM's modal
+    analysis, all about the unloaded equilibrium of the same file."""
+    assert main(["modes", "--seat", str(EX / "linkage-f3.toml"), "--json"]) == 0
+    f = json.loads(capsys.readouterr().out)["frequencies_hz"]
+    assert f["fem"][0] == pytest.approx(f["mujoco_linearised"][0], rel=1e-3)
+    assert f["fft"][0] == pytest.approx(f["mujoco_linearised"][0], rel=5e-3)
