@@ -204,6 +204,7 @@ def run_one(spec, run):
     seat_az = np.zeros_like(full_t)
     rows = []
     static_len = None
+    simulated = 0.0
     for w0, w1, idx in _windows(times, durs, ffs, duration):
         settled = False
         extra = 0.0
@@ -219,6 +220,7 @@ def run_one(spec, run):
             if settled or extra >= 4.0 * EXTEND_S - 1e-9:
                 break
             extra += EXTEND_S
+        simulated += float(res.t[-1])
         seat = res.seat_acc[:, 2]
         deck = res.deck["az"]
         tt = res.t + t[0]
@@ -243,7 +245,8 @@ def run_one(spec, run):
                "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
                "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
                "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
-               "unsettled_windows": sum(not r["settled"] for r in rows)}
+               "unsettled_windows": sum(not r["settled"] for r in rows), "simulated_s": simulated,
+               "dt_s": float(res.dt) if rows else None}
     if rows:
         rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
         m, _ = seat_metrics(rec, Exposure(**spec["exposure"]), windows=[(0, len(full_t))])
@@ -383,6 +386,7 @@ def _gather(spec, out, wall, ran, n_imp):
     _atomic_parquet(impacts, out / "impacts.parquet")
     _atomic_parquet(pa.Table.from_pylist(runs), out / "runs.parquet")
     summary = {"sweep": spec["source"], "model": spec["model"], "runs": len(runs), "impacts": int(impacts.num_rows),
+               "simulated_s": float(sum(r.get("simulated_s", 0.0) for r in runs)),
                "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
                "table": _table(runs), "plots": _plots(runs, impacts, out)}
