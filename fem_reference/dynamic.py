@@ -14,7 +14,8 @@ Two integrators:
   acceleration): fixed step, Newton on q_{n+1} with the consistent tangent
   M/(βh²) + (1 + α)(K_T + ∂f_d/∂q + γ/(βh) ∂f_d/∂q̇).  Massless dofs are allowed.
 
-The loads P are applied as a step at t = 0; the start is the static equilibrium under
+The loads P are applied as a step at t = 0 (in deck axes: on a pitching deck they turn with
+it); the start is the static equilibrium under
 gravity (``start = "static"``) or the undeformed state.  Outputs may be low-passed with a
 zero-phase Butterworth filter (appendix F.2).
 """
@@ -42,6 +43,25 @@ class DynamicResult:
     lengths: dict = field(default_factory=dict)
     forces: dict = field(default_factory=dict)
     stats: dict = field(default_factory=dict)
+
+
+def _load_function(model, motion):
+    """External load P(t) + G: the [[load]] forces are in deck axes, so on a pitching deck
+    they turn with it (P(t) = R(θ_d) P0 per node; moments unchanged); gravity stays vertical."""
+    P0, G = model.P, model.G
+    if motion is None or not getattr(motion, "has_pitch", False) or not np.any(P0):
+        return lambda t: P0 + G
+    Pxy = P0.reshape(-1, 3)
+
+    def fext(t):
+        th = float(motion.origin(np.array([t]))[3][0])
+        c, s = np.cos(th), np.sin(th)
+        out = Pxy.copy()
+        out[:, 0] = c * Pxy[:, 0] - s * Pxy[:, 1]
+        out[:, 1] = s * Pxy[:, 0] + c * Pxy[:, 1]
+        return out.ravel() + G
+
+    return fext
 
 
 class _Prescribed:
@@ -82,7 +102,7 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
     qd0 = np.zeros(model.ndof)
     M = model.M
     Mff, Mfp = M[np.ix_(f, f)], M[np.ix_(f, p)]
-    fext = model.P + model.G
+    fext_t = _load_function(model, motion)
     nt = int(round(duration / dt)) + 1
     t_out = np.arange(nt) * dt
 
@@ -96,7 +116,7 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
     def accel(t, q, v, ap):
         fi, K = model.internal(q)
         fd, Dq, Dv = model.damping(q, v)
-        rhs = fext[f] - fi[f] - fd[f] - Mfp @ ap[p]
+        rhs = fext_t(t)[f] - fi[f] - fd[f] - Mfp @ ap[p]
         return rhs, K, Dq, Dv
 
     if method in ("radau", "bdf"):
@@ -140,7 +160,8 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
             Q[k], V[k] = q, v
         stats = {"nfev": int(sol.nfev), "njev": int(sol.njev), "nlu": int(sol.nlu), "method": method}
     elif method in ("hht", "newmark"):
-        Q, V, A, stats = _hht(model, presc, q0, qd0, t_out, dt, 0.0 if method == "newmark" else alpha, accel, full)
+        Q, V, A, stats = _hht(model, presc, q0, qd0, t_out, dt, 0.0 if method == "newmark" else alpha, accel, full,
+                              fext_t)
         stats["method"] = method
     else:
         raise StructureError(f"[dynamic] method {method!r}: accepted radau, bdf, hht, newmark")
@@ -156,12 +177,11 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
     return res
 
 
-def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full):
+def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full, fext_t):
     f, p = model.free, model.fixed
     beta, gamma = (1 - alpha) ** 2 / 4, 0.5 - alpha
     M = model.M
     Mff, Mfp = M[np.ix_(f, f)], M[np.ix_(f, p)]
-    fext = model.P + model.G
     nt = len(t_out)
     Q = np.zeros((nt, model.ndof))
     V = np.zeros_like(Q)
@@ -180,7 +200,7 @@ def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full):
         """One HHT step of size hs from state (q_f, v_f, a_f, g_n, F_n, t0) → new state or None."""
         qf_n, vf_n, a_f, g_n, F_n = state
         qp, vp, app = presc(t0 + hs)
-        F_np1 = fext[f] - Mfp @ app[p]
+        F_np1 = fext_t(t0 + hs)[f] - Mfp @ app[p]
         qf = qf_n + hs * vf_n + 0.5 * hs * hs * a_f
         dq_prev = None
         for it in range(1, 41):
@@ -228,7 +248,7 @@ def _hht(model, presc, q0, qd0, t_out, h, alpha, accel, full):
         return advance(mid, t0 + hs / 2, hs / 2, depth + 1)
 
     g0, *_ = forces(q, v)
-    state = (q[f], v[f], a0, g0, fext[f] - Mfp @ ap[p])
+    state = (q[f], v[f], a0, g0, fext_t(0.0)[f] - Mfp @ ap[p])
     Q[0], V[0], A[0] = q, v, ap
     A[0, f] = a0
     for k in range(1, nt):

@@ -10,7 +10,8 @@ Schema ``sms-mj-structure/1`` (every table and key; SI units throughout)::
     [[node]]          name, x, y, fix = [any of "u", "v", "theta"]  (default [])
     [[element]]       name (optional), type, nodes = [n1, n2], plus the type's properties
     [[mass]]          node, m (kg), J (kg·m², optional)
-    [[load]]          node, fx, fy (N), m (N·m); each optional, default 0
+    [[load]]          node, fx, fy (N), m (N·m); each optional, default 0; deck axes (on a
+                      pitching deck the forces turn with it)
     [excitation]      nodes = [...] (fixed nodes that follow the deck), pivot = [x, y],
                       and either pulse = {shape = "half-sine", peak_g, duration_ms,
                       channel = "heave" | "surge" | "pitch", start_s} or record = "deck.csv"

@@ -129,6 +129,8 @@ def cmd_simulate(a):
                    lowpass_hz=a.lowpass_hz)
     s = dict(res.summary)
     s["model"] = model.name
+    if getattr(a, "seat", None) is not None:
+        s["peak_seat_accel_horizontal_g"] = s["peak_seat_accel_x_g"]
     if a.metrics:
         s["metrics"] = _simulation_metrics(a, res)
     if a.out:
@@ -158,36 +160,54 @@ def cmd_simulate(a):
 
 
 def _simulate_fem(a):
-    """`simulate --seat FILE --solver fem`: the same file and pulse in the reference FEM."""
+    """`simulate --seat FILE --solver fem`: the same file and deck input in the reference FEM.
+
+    The FEM works in the inertial frame; the seat acceleration is rotated into deck axes
+    (R(θ_d)ᵀ a) so that its keys mean what the MuJoCo run's keys mean."""
     from fem_reference import assembly, dynamic, structure
-    from fem_reference.excitation import Channel, DeckMotion
+    from fem_reference.excitation import Channel, DeckMotion, read_deck_csv
 
     if a.seat is None:
         raise InputError("--solver fem needs --seat FILE.toml (the FEM runs structure files)")
-    if a.record is not None or a.drop or a.channel != "heave":
-        raise InputError("--solver fem: heave half-sine pulses only so far (--pulse half-sine --peak-g --duration-ms)")
+    if a.drop:
+        raise InputError("--solver fem: the drop-test mode is not available in the FEM yet")
     s = structure.load(a.seat)
     if not s.seat:
         raise InputError(f"{a.seat}: no [seat] table")
     deck_nodes = [i for i in range(len(s.node_names)) if s.fixed[i, 0] and s.fixed[i, 1]]
     s.excitation = {"nodes": np.array(deck_nodes), "pivot": np.zeros(2), "units": "si"}
     m = assembly.Model(s, dynamic=True)
-    duration = a.duration if a.duration is not None else a.duration_ms / 1000 + 2.0
-    motion = DeckMotion({"az": Channel("half-sine", peak=a.peak_g * G, duration=a.duration_ms / 1000, start=0.0)},
-                        [0.0, 0.0])
+    if a.record is not None:
+        chans = read_deck_csv(a.record, a.units)
+        t_end = max(float(c.t[-1]) for c in chans.values())
+    else:
+        name = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}[a.channel]
+        peak = a.peak_g * (G if name != "pitch_acc" else 1.0)
+        for k, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
+            if not (np.isfinite(v) and v > 0):
+                raise InputError(f"{k} {v!r} is out of range: accepted > 0")
+        chans = {name: Channel("half-sine", peak=peak, duration=a.duration_ms / 1000, start=0.0)}
+        t_end = a.duration_ms / 1000
+    motion = DeckMotion(chans, [0.0, 0.0])
+    duration = a.duration if a.duration is not None else t_end + 2.0
     dt = a.dt or 5e-4
     r = dynamic.simulate(m, motion, duration=duration, dt=dt, method="hht", lowpass_hz=a.lowpass_hz)
     j = s.node_index(s.seat["seat_node"])
-    ay = r.qdd[:, 3 * j + 1]
+    _, _, a_deck, th, _, _ = motion.origin(r.t)
+    c, sn = np.cos(th), np.sin(th)
+    ax_i, ay_i = r.qdd[:, 3 * j], r.qdd[:, 3 * j + 1]
+    ax, ay = c * ax_i + sn * ay_i, -sn * ax_i + c * ay_i
+    deck_z = chans["az"](r.t)[0] if "az" in chans else np.zeros_like(r.t)
     k = int(np.argmax(ay))
+    dpk = float(deck_z.max())
     out = {"solver": "fem", "structure": s.name, "peak_seat_accel_g": float(ay[k] / G), "time_of_peak_s": float(r.t[k]),
-           "peak_seat_accel_horizontal_g": float(np.max(np.abs(r.qdd[:, 3 * j])) / G),
-           "peak_deck_accel_g": a.peak_g, "transmissibility": float(ay[k] / G / a.peak_g), "dt_s": dt}
+           "peak_seat_accel_horizontal_g": float(np.max(np.abs(ax)) / G), "peak_deck_accel_g": dpk / G,
+           "transmissibility": float(ay[k] / dpk) if dpk > 0 else None, "dt_s": dt}
     if s.seat.get("spring"):
         L = r.lengths[s.seat["spring"]]
         out.update(min_spring_length_m=float(L.min()), max_spring_length_m=float(L.max()))
     _emit(a, out, f"{s.name} (FEM): peak seat acceleration {out['peak_seat_accel_g']:.3f} g at "
-                  f"{out['time_of_peak_s']:.3f} s, TF {out['transmissibility']:.4f}")
+                  f"{out['time_of_peak_s']:.3f} s, horizontal {out['peak_seat_accel_horizontal_g']:.3f} g")
 
 
 def _simulation_metrics(a, res):

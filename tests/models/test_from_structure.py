@@ -43,16 +43,20 @@ def test_f4_run_equals_hand_built_model_and_f31():
     assert np.max(np.abs(r.angle - f31)) < 1e-3
 
 
-def test_mujoco_and_fem_agree_on_the_same_file(capsys):
+@pytest.mark.parametrize("channel,peak", [("heave", "2"), ("surge", "2"), ("pitch", "0.05")])
+def test_mujoco_and_fem_agree_on_the_same_file(capsys, channel, peak):
     """Issue-5 tolerances: peaks (10 Hz zero-phase low-pass in both) within 3 %, extreme
-    spring length within 2 mm, time of the peak within 5 ms."""
-    base = ["simulate", "--seat", str(EX / "linkage-f3.toml"), "--pulse", "half-sine", "--peak-g", "2",
-            "--duration-ms", "200", "--duration", "2", "--lowpass-hz", "10", "--json"]
+    spring length within 2 mm, time of the peak within 5 ms — for heave, surge and pitch
+    pulses (MuJoCo in the deck frame with fictitious forces, the FEM in the inertial frame
+    with the deck motion prescribed)."""
+    base = ["simulate", "--seat", str(EX / "linkage-f3.toml"), "--pulse", "half-sine", "--channel", channel,
+            "--peak-g", peak, "--duration-ms", "200", "--duration", "2", "--lowpass-hz", "10", "--json"]
     assert main(base) == 0
     mj = json.loads(capsys.readouterr().out)
     assert main(base + ["--solver", "fem", "--dt", "2e-4"]) == 0
     fe = json.loads(capsys.readouterr().out)
-    assert fe["peak_seat_accel_g"] == pytest.approx(mj["peak_seat_accel_g"], rel=0.03)
+    for k in ("peak_seat_accel_g", "peak_seat_accel_horizontal_g"):
+        assert fe[k] == pytest.approx(mj[k], rel=0.03)
     assert fe["time_of_peak_s"] == pytest.approx(mj["time_of_peak_s"], abs=5e-3)
     for k in ("min_spring_length_m", "max_spring_length_m"):
         assert fe[k] == pytest.approx(mj[k], abs=2e-3)
