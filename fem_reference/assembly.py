@@ -161,12 +161,11 @@ class Model:
     def axial_forces_history(self, Q):
         """Force along each non-damper axial element (N, positive pushes apart) (nt,)."""
         out = {}
+        L = self.axial_lengths_history(Q)
         for g, dofs, Xe in self.groups:
             if len(g.module.DOFS) != 2 or g.type in DAMPERS or not hasattr(g.module, "force_law"):
                 continue
-            L = self.axial_lengths_history(Q)
             for k, name in enumerate(g.names):
-                pk = {key: (v[k] if np.ndim(v) else v) for key, v in g.params.items()}
-                pk = {key: np.full(len(Q), v) if not isinstance(v, str) else v for key, v in pk.items()}
+                pk = {key: v[k] if isinstance(v[k], str) else np.full(len(Q), v[k]) for key, v in g.params.items()}
                 out[name] = g.module.force_law(L[name], pk)[0]
         return out

@@ -69,6 +69,16 @@ def _build_model(a, *, extra=None):
         raise InputError(f"model {a.model}: {e}") from None
 
 
+PULSE_CHANNELS = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}
+
+
+def _check_pulse(a):
+    """--peak-g and --duration-ms must be finite and positive."""
+    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+
+
 def _deck(a, model):
     from .deck import HalfSine, DeckExcitation, drop_test_deck
     from .io import read_record
@@ -84,13 +94,11 @@ def _deck(a, model):
         return DeckExcitation()
     if pulse != "half-sine":
         raise InputError(f"--pulse {pulse!r}: accepted half-sine")
-    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
-        if not (np.isfinite(v) and v > 0):
-            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+    _check_pulse(a)
     hs = HalfSine(a.peak_g * G, a.duration_ms / 1000.0)
     if a.drop:
         return drop_test_deck(hs)
-    ch = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}[a.channel]
+    ch = PULSE_CHANNELS[a.channel]
     if ch == "pitch_acc":
         hs = HalfSine(a.peak_g, a.duration_ms / 1000.0)  # rad/s² for pitch
     return DeckExcitation(**{ch: hs})
@@ -181,11 +189,9 @@ def _simulate_fem(a):
         chans = read_deck_csv(a.record, a.units)
         t_end = max(float(c.t[-1]) for c in chans.values())
     else:
-        name = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}[a.channel]
+        _check_pulse(a)
+        name = PULSE_CHANNELS[a.channel]
         peak = a.peak_g * (G if name != "pitch_acc" else 1.0)
-        for k, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
-            if not (np.isfinite(v) and v > 0):
-                raise InputError(f"{k} {v!r} is out of range: accepted > 0")
         chans = {name: Channel("half-sine", peak=peak, duration=a.duration_ms / 1000, start=0.0)}
         t_end = a.duration_ms / 1000
     motion = DeckMotion(chans, [0.0, 0.0])
@@ -193,7 +199,7 @@ def _simulate_fem(a):
     dt = a.dt or 5e-4
     r = dynamic.simulate(m, motion, duration=duration, dt=dt, method="hht", lowpass_hz=a.lowpass_hz)
     j = s.node_index(s.seat["seat_node"])
-    _, _, a_deck, th, _, _ = motion.origin(r.t)
+    th = motion.origin(r.t)[3]
     c, sn = np.cos(th), np.sin(th)
     ax_i, ay_i = r.qdd[:, 3 * j], r.qdd[:, 3 * j + 1]
     ax, ay = c * ax_i + sn * ay_i, -sn * ax_i + c * ay_i
@@ -269,9 +275,7 @@ def cmd_transmissibility(a):
     from .io import atomic_write, write_csv, write_json
     from .transmissibility import plot, transmissibility_curves
 
-    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
-        if not (np.isfinite(v) and v > 0):
-            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+    _check_pulse(a)
     if not (2 <= a.points <= 2000):
         raise InputError(f"--points {a.points} is out of range: accepted 2..2000")
     c = transmissibility_curves(peak_g=a.peak_g, duration_ms=a.duration_ms, n_fn=a.points)

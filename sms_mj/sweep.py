@@ -271,11 +271,7 @@ def _deck_source(spec, run):
         ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
 
         def signal(t, idx):
-            az = np.zeros_like(t)
-            for i in idx:
-                a, _ = composite_pulse(t, peak=peaks[i], duration=durs[i], start=times[i])
-                az = np.where(a != 0, a, az)
-            return az
+            return seastate.pulse_train(t, times[idx], peaks[idx], durs[idx])
 
         return {"times": times, "durations": durs, "free_fall": ffs, "stats": st, "signal": signal,
                 "duration_s": spec["duration_s"]}
@@ -497,7 +493,7 @@ def rerun_impact(spec, run_id, impact, path):
         duration_s=spec["duration_s"], seed=run["seed"], p_slam=sea["p_slam"])
     ff = composite_pulse(np.zeros(1), peak=peaks[impact], duration=durs[impact])[1]
     t = np.arange(max(times[impact] - ff - PRE_S, 0.0), times[impact] + durs[impact] + POST_S, 1e-3)
-    az, _ = composite_pulse(t, peak=peaks[impact], duration=durs[impact], start=times[impact])
+    az = seastate.pulse_train(t, times[[impact]], peaks[[impact]], durs[[impact]])
     model = build(spec["model"], **run["params"])
     res = simulate(model, DeckExcitation(az=az, t=t - t[0], label=f"run {run_id} impact {impact}"),
                    duration=float(t[-1] - t[0]))

@@ -19,8 +19,9 @@ def find_impacts(az, fs, *, threshold=None, min_separation_s=MIN_SEPARATION_S):
     previous impact to the midpoint to the next (record ends at the extremes), so each
     sample belongs to exactly one impact.  Returns a list of (i0, i1) index ranges.
 
-    This is the simple stand-in until the segmentation of section 4.3.1 lands; give
-    windows explicitly where it is not good enough.
+    These windows partition the record for per-impact maxima (DRI, peaks); the impact
+    phases themselves (section 4.3.1) are :func:`sms_mj.waves.impacts.segment`'s job.  Give
+    windows explicitly where this is not good enough.
     """
     peak = float(np.max(az))
     thr = max(G, 0.25 * peak) if threshold is None else threshold

@@ -23,6 +23,8 @@ import numpy as np
 from .. import G
 
 # Table 4.5: (peak g, duration ms); Δv follows from eq. 4.5
+LIFT_S = 0.3  # default length of the lift phase, s
+
 DESIGN_PULSES = ((2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100))
 
 
@@ -31,7 +33,7 @@ def halfsine_dv(peak, duration):
     return 2.0 * peak * duration / math.pi
 
 
-def composite_pulse(t, *, peak, duration, a_lift=0.5 * G, t_lift=0.3, ff_fraction=1.0, t_ff=None, start=0.0):
+def composite_pulse(t, *, peak, duration, a_lift=0.5 * G, t_lift=LIFT_S, ff_fraction=1.0, t_ff=None, start=0.0):
     """Composite pulse a(t) (m/s²) at times t (n,) s; the impact starts at ``start`` (s).
 
     Returns (a (n,), t_ff used (s)).  Before the free fall and after the lift a = 0.

@@ -31,7 +31,7 @@ import numpy as np
 
 from .. import G
 from ..errors import InputError
-from .pulses import composite_pulse
+from .pulses import LIFT_S, composite_pulse
 
 FT, KN, LB = 0.3048, 0.514444, 0.45359237
 W_SEA = 64.0  # lb/ft³
@@ -130,13 +130,23 @@ def impact_sequence(craft, *, speed_kn, hs_m, tp_s=None, duration_s, seed, headi
     return times, peaks, durations, stats
 
 
+def pulse_train(t, times, peaks, durations, *, t_lift=LIFT_S):
+    """Composite pulses (default shape) starting at ``times`` on the time axis t (n,) s →
+    az (n,) m/s², zero between.  Where two overlap, the later pulse's non-zero phases win
+    (its free fall overwrites the previous lift tail).  Each pulse is evaluated only over its
+    own span, free fall to end of lift."""
+    az = np.zeros_like(t)
+    for t0, p, d in zip(times, peaks, durations):
+        t_ff = composite_pulse(np.zeros(1), peak=p, duration=d, t_lift=t_lift)[1]
+        lo = np.searchsorted(t, t0 - t_ff)
+        hi = np.searchsorted(t, t0 + d + t_lift, side="right")
+        a, _ = composite_pulse(t[lo:hi], peak=p, duration=d, start=t0, t_lift=t_lift)
+        nz = a != 0
+        az[lo:hi][nz] = a[nz]
+    return az
+
+
 def deck_record(times, peaks, durations, duration_s, fs=1000.0):
     """Deck record (t (n,) s, az (n,) m/s²): composite pulses, zero between."""
     t = np.arange(0.0, duration_s, 1.0 / fs)
-    az = np.zeros_like(t)
-    for t0, p, d in zip(times, peaks, durations):
-        lo, hi = np.searchsorted(t, [t0 - 3.0, t0 + d + 0.4])
-        a, _ = composite_pulse(t[lo:hi], peak=p, duration=d, start=t0)
-        nz = a != 0
-        az[lo:hi][nz] = a[nz]  # a later pulse's free fall overwrites the previous lift tail
-    return t, az
+    return t, pulse_train(t, times, peaks, durations)
