@@ -46,7 +46,15 @@ def test_fem_dynamic_summary_and_files(tmp_path, capsys):
     rc, out, _ = run(["fem", "dynamic", str(EX / "sdof.toml"), "--json", "--out", str(tmp_path)], capsys)
     d = json.loads(out)
     assert rc == 0
-    assert d["nodes"]["seat"]["peak_ay_g"] == pytest.approx(4.021, abs=2e-3)
+    # closed-form seat response of the file's k, c, m to its 4 g / 200 ms half-sine
+    import numpy as np
+
+    from fem_reference.validation import sdof_exact
+
+    t = np.linspace(0, 1.5, 30001)
+    z, v = sdof_exact(t, 2.180e4, 3.470e3, 140.0, 4 * 9.80665, 0.2)
+    assert d["nodes"]["seat"]["peak_ay_g"] == pytest.approx(np.max(-(3.470e3 * v + 2.180e4 * z) / 140.0) / 9.80665,
+                                                           rel=5e-4)
     assert set(d["elements"]["spring"]) == {"min_m", "max_m"}
     header = (tmp_path / "timeseries.csv").read_text().splitlines()[0].split(",")
     assert header[:2] == ["t", "seat_u"] and "spring_length" in header and "spring_force" in header
