@@ -13,6 +13,9 @@ the same occupant and the same spring preload)::
                                  or a spring), default: none (the file's values hold)
     rigid = ["..."]              beams the MuJoCo compiler welds (a seat frame); the FEM
                                  solves them as the stiff beams they are
+    hinge_factor = 1.0           MuJoCo only (0.5–1.5): scales the EI/ℓ hinges of its rigid
+                                 finite element chains (a discretisation correction, see
+                                 sms_mj.seats.leaf); the FEM ignores it
     title, source                free text
 
 Setting (a departure: the thesis only says "the initial pressure is adjusted as a
@@ -44,7 +47,8 @@ from __future__ import annotations
 import numpy as np
 
 SEAT_KEYS = {"seat_node", "spring", "occupant_node", "occupant_kg", "setting_pct", "setting_element",
-             "title", "source", "rigid"}
+             "title", "source", "rigid", "hinge_factor"}
+HINGE_FACTOR = (0.5, 1.5)
 OCCUPANT_KG = (30.0, 200.0)
 SETTING_PCT = (0.0, 200.0)
 RIGID = ("bar", "bar-linear", "beam", "beam-linear", "beam-corotational", "beam-large-rotation")

@@ -27,7 +27,8 @@ Schema ``sms-mj-structure/1`` (every table and key; SI units throughout)::
                       of the main spring element (its extreme lengths are reported),
                       occupant_node, occupant_kg (30–200), setting_pct (0–200) and
                       setting_element (a gas-spring or spring whose preload balances the
-                      seat), rigid = [frame beams the MuJoCo compiler welds], title, source;
+                      seat), rigid = [frame beams the MuJoCo compiler welds],
+                      hinge_factor (MuJoCo's chain hinges, 0.5–1.5), title, source;
                       the occupant and the setting are applied here, so both solvers see the
                       same structure (fem_reference.seat)
 
@@ -317,6 +318,12 @@ def _seat_table(ctx, st, groups, masses, X, fixed, gravity, node_ref):
         occ_kg = ctx.number(where, "occupant_kg", seat["occupant_kg"], "positive")
         if not lo <= occ_kg <= hi:
             raise ctx.err(where, "occupant_kg", f"{occ_kg:g} kg is outside the accepted range {lo:g}–{hi:g} kg")
+    if "hinge_factor" in seat:
+        lo, hi = _seat.HINGE_FACTOR
+        f = ctx.number(where, "hinge_factor", seat["hinge_factor"], "positive")
+        if not lo <= f <= hi:
+            raise ctx.err(where, "hinge_factor", f"{f:g} is outside the accepted range {lo:g}–{hi:g}")
+        seat["hinge_factor"] = f
     if "setting_element" in seat:
         name = seat["setting_element"]
         if name not in by_name:

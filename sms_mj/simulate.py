@@ -96,13 +96,18 @@ def _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, chunk):
     return k
 
 
-def _cached_static(model):
-    """The unloaded static equilibrium, computed once per model description (a sweep simulates
-    one model window after window; the rest state does not depend on the deck input)."""
-    key = (tuple(model.equality_solref), tuple(model.equality_solimp), model.gravity)
+def _cached_static(model, dt=1e-3, qpos0=None):
+    """The unloaded static equilibrium, computed once per model description and step (a sweep
+    simulates one model window after window; the rest state does not depend on the deck input).
+
+    The step matters where the model has equality constraints: MuJoCo clamps their time
+    constant to 2·dt, and a closure's rest violation scales with its square, so a rest state
+    solved at another step starts the run with a spurious closure force (a kick)."""
+    h = min(float(dt), 1e-4)
+    key = (tuple(model.equality_solref), tuple(model.equality_solimp), model.gravity, h)
     cache = model.__dict__.setdefault("_static_cache", {})
     if key not in cache:
-        cache[key] = static_equilibrium(model)
+        cache[key] = static_equilibrium(model, dt=h, qpos0=qpos0)
     return cache[key].copy()
 
 
@@ -219,6 +224,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, in
         ph.d.qpos[:] = q0
     h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=deck.shortest_feature())
     m.opt.timestep = h
+    if initial_qpos is None and start == "static" and m.neq > 0 and h < 1e-4:
+        q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
     d = ph.d
     mujoco.mj_resetData(m, d)
     if q0 is not None:

@@ -33,7 +33,8 @@ Mapping (FEM plane (x, y) → MuJoCo (x, z); a FEM rotation counter-clockwise = 
   Masses are the FEM's lumped ones (ρAℓ/2 at each end node), plus each segment's rotary
   inertia ρAℓ·ℓ²/12 (which the lumped FEM mass lacks; it vanishes as ℓ²).  The guided-beam stiffness
   error is 1/n² for n elements (cantilever: −1/(4n²)); a test measures the order against
-  eq. C.17.  Beams named in ``[seat] rigid`` get no hinge (welded); where a beam meets a bar
+  eq. C.17.  ``[seat] hinge_factor`` scales every hinge (seat B: the correction that makes
+  its chain's linear stiffness exact, :mod:`sms_mj.seats.leaf`).  Beams named in ``[seat] rigid`` get no hinge (welded); where a beam meets a bar
   it is pinned.  A beam that closes a loop closes at its end node with a weld (rotation
   continuous there) or a point constraint (pinned); it carries its half-mass at that node,
   as a massless closing body would make the constraint soft.
@@ -77,6 +78,7 @@ def seat_from_structure(s, *, seat_node, name=None):
         raise InputError(f"{where}: no deck node (a node with u and v fixed)")
     X = s.X
     rigid = set((s.seat or {}).get("rigid", []))
+    hinge_factor = float((s.seat or {}).get("hinge_factor", 1.0))
     members, tendons = [], []  # members: dict(name, a, b, kind 'bar'|'beam', m, half)
     for g in s.groups:
         for k, nm in enumerate(g.names):
@@ -85,7 +87,8 @@ def seat_from_structure(s, *, seat_node, name=None):
             rho = float(g.params.get("rho", np.zeros(len(g.names)))[k])
             if g.type in LINKS or g.type in BEAMS:
                 beam = g.type in BEAMS
-                half = 0.0 if (not beam or nm in rigid) else ell / (2.0 * float(g.params["E"][k] * g.params["I"][k]))
+                half = (0.0 if (not beam or nm in rigid) else
+                        ell / (2.0 * hinge_factor * float(g.params["E"][k] * g.params["I"][k])))
                 members.append({"name": nm, "a": a, "b": b, "beam": beam, "m": rho * float(g.params["A"][k]) * ell,
                                 "half": half, "ell": ell})
             elif g.type in LAWS:

@@ -29,12 +29,27 @@ Each leaf is discretised into ``n`` elements (FEM: co-rotational beams; MuJoCo: 
 finite element method of :mod:`sms_mj.models.from_structure`, a hinge EI/ℓ at each element's
 midpoint).
 
+Seat B's MuJoCo hinge correction (``[seat] hinge_factor``, MuJoCo only).  A guided leaf
+under a tip force P carries the linear moment M(x) = P (L/2 − x).  The chain's hinges sit at
+the element midpoints x_i = (i + ½) ℓ, ℓ = L/n, so its compliance is the midpoint rule of
+∫ M²/EI dx:  Σ ℓ M(x_i)² / EI = P² L³ (1 − 1/n²) / (12 EI), against the exact P² L³ / (12 EI).
+Hinges of stiffness (1 − 1/n²) EI/ℓ make the chain's bending compliance exact for that moment
+(the leaf's small-deflection stiffness then is C.17's A → ∞ limit, 24 EI/L³, for any n; a test
+checks it against the closed form).  The leaves' axial give (the A h² term of C.17, 0.55 %
+of the stiffness) is not folded in: putting it into the hinges matches the linear statics
+but moved the rebound after a bottoming further from the FEM (measured; the real axial give
+changes that rebound by 0.1 mm in the FEM).  Seat C's pinned leaves carry a cantilever
+moment (midpoint-rule factor 1 − 1/(4n²), 0.4 % at n = 8); left uncorrected, it passes.
+
 Status: seat C is in the library and passes the MuJoCo ⇄ FEM cross-check.  Seat B is not yet
-registered: with n = 8 its guided leaves are 1/n² ≈ 1.6 % too stiff in MuJoCo (plus 0.55 %
-from the rigid segments' missing axial give, the A h² term of eq. C.17), which near the
-bottoming stop becomes 5–7 % in the peak seat acceleration; with n = 16 the vertical peaks
-agree within 2 % but MuJoCo shows spurious horizontal accelerations (a stiff-weld vibration
-at the closing leaf tip) — to be resolved before seat B can be trusted.
+registered.  Measured with n = 16 in both solvers (hinge correction on, the rest-state kick
+fixed, see ``sms_mj.simulate._cached_static``): six of the nine cross-check cases pass; the
+three hardest bottoming pulses (6 g/200 ms, 7 g/150 ms, 8 g/100 ms) differ by 1.6–3.9 mm in
+the rebound's extreme spring length (tolerance 2 mm) while peaks agree within 2.4 %.  Both
+solvers are still discretisation-limited there: the FEM's rebound moves 1.2 mm from n = 16
+to 32 and 0.3 mm from 32 to 64 (second order), MuJoCo's moves up to 1.7 mm from 16 to 24, and
+at n = 24 a MuJoCo pulse case takes one to two minutes (the hinge modes set the step, the
+cost grows as n³).  See the README's seat-B section for the numbers.
 """
 from __future__ import annotations
 
@@ -45,7 +60,7 @@ LENGTH, WIDTH, SPACING = 0.6, 0.15, 0.10
 RHO = 1900.0
 STROKES = {"seatB": 0.150, "seatC": 0.200}
 PLATES = {"seatB": 1, "seatC": 4}
-N_DEFAULT = 8
+N_DEFAULT, N_DEFAULT_B = 8, 16
 SEAT, OCCUPANT, TIP = 18.0, 70.0, 1.0
 STOP_ZONE = 0.004
 
@@ -63,8 +78,16 @@ def guided_stiffness(EI, EA, L=LENGTH, h=SPACING):
     return 24 * EI * (EA * h * h + 4 * EI) / (L ** 3 * (16 * EI + EA * h * h))
 
 
-def document(name="seatB", *, n=N_DEFAULT, occupant_kg=OCCUPANT):
-    """Structure document (dict) of seat B or C with ``n`` elements per leaf."""
+def hinge_factor(n):
+    """Seat B's hinge correction 1 − 1/n² for ``n`` elements per guided leaf (module docstring)."""
+    return 1.0 - 1.0 / n ** 2
+
+
+def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True):
+    """Structure document (dict) of seat B or C with ``n`` elements per leaf (default: 16 for
+    seat B, 8 for seat C).  corrected: seat B's hinge correction (module docstring)."""
+    if n is None:
+        n = N_DEFAULT_B if name == "seatB" else N_DEFAULT
     if name not in STROKES:
         raise InputError(f"leaf seat must be one of {sorted(STROKES)} (got {name!r})")
     if not (isinstance(n, int) and 1 <= n <= 200):
@@ -108,6 +131,7 @@ def document(name="seatB", *, n=N_DEFAULT, occupant_kg=OCCUPANT):
                  {"name": "stops", "type": "spring-bottoming", "nodes": ["D", "S"], "k0": 1.0, "L0": l0,
                   "L_min": lmin, "L_max": lmax, "delta_min": STOP_ZONE / (l0 - lmin),
                   "delta_max": STOP_ZONE / (lmax - l0), "k_min": 1.0e6, "k_max": 1.0e6}]
+    seat_extra = {"hinge_factor": hinge_factor(n)} if (name == "seatB" and corrected) else {}
     title = ("Seat B: fixed parallel composite leaf springs and damper (section 5.2.3)" if name == "seatB" else
              "Seat C: fixed/pinned parallel composite leaf springs and damper (table 5.1)")
     return {
@@ -122,7 +146,7 @@ def document(name="seatB", *, n=N_DEFAULT, occupant_kg=OCCUPANT):
         "modes": {"count": 3},
         "output": {"nodes": ["S", "T1"]},
         "seat": {"seat_node": "S", "spring": "stops", "occupant_node": "S", "occupant_kg": float(occupant_kg),
-                 "title": title, "rigid": rigid,
+                 "title": title, "rigid": rigid, **seat_extra,
                  "source": "thesis section 5.2.3, table 5.3, eq. 5.1-5.9 (laminate); geometry our choice, "
                            "see sms_mj/seats/leaf.py"},
     }

@@ -20,8 +20,8 @@ from sms_mj.simulate import static_equilibrium
 G_SMALL = 0.981  # m/s²: about 7 mm of deflection on 0.6 m leaves, linear to ~1e-4
 
 
-def _doc(n):
-    doc = leaf.document("seatB", n=n)
+def _doc(n, corrected=False):
+    doc = leaf.document("seatB", n=n, corrected=corrected)
     doc["gravity"] = G_SMALL
     for e in doc["element"]:
         if e["name"].startswith("leaf"):
@@ -33,8 +33,19 @@ def _tip_load():
     return G_SMALL * (leaf.SEAT + leaf.OCCUPANT + 2 * leaf.TIP)
 
 
-def _mujoco_deflection(n):
-    st = _doc(n)
+def _deflection(k):
+    """Closed-form deflection (m) of the seat under the tip load on leaves of vertical
+    stiffness k (N/m), with the seat file's stop element (a weak linear core k0 about L0 on
+    the vertical line D–S, length d0 − v): k v = P − k0 (L0 − d0 + v)."""
+    doc = leaf.document("seatB")
+    stop = next(e for e in doc["element"] if e["name"] == "stops")
+    y = {nd["name"]: nd["y"] for nd in doc["node"]}
+    d0 = y["S"] - y["D"]
+    return (_tip_load() - stop["k0"] * (stop["L0"] - d0)) / (k + stop["k0"])
+
+
+def _mujoco_deflection(n, corrected=False):
+    st = _doc(n, corrected)
     model = seat_from_structure(st, seat_node="S")
     q = static_equilibrium(model)
     m = model.compile()
@@ -56,6 +67,18 @@ def test_chain_converges_at_second_order_to_the_rigid_axial_limit_of_c17():
     assert (exact - v8) / exact == pytest.approx(1 / 64, rel=0.15)
 
 
+@pytest.mark.parametrize("n", [2, 4, 8])
+def test_hinge_correction_makes_the_chain_exact_for_the_guided_moment(n):
+    # hinges (1 − 1/n²) EI/ℓ: the midpoint-rule compliance equals ∫M²/EI for the linear moment,
+    # so the corrected chain meets C.17's rigid-axial limit at any n (uncorrected: 1/n² off)
+    EI, _, _ = leaf.leaf_properties("seatB")
+    exact = _deflection(24 * EI / leaf.LENGTH ** 3)
+    # left out of the closed form: the leaves' scaled self-weight (3e-4 of the load, acting at
+    # about half the tip's effect) and the geometric non-linearity at 7 mm (~1e-4)
+    assert _mujoco_deflection(n, corrected=True) == pytest.approx(exact, rel=5e-4)
+    assert abs(_mujoco_deflection(n) / exact - 1) > 0.5 / n ** 2
+
+
 def test_fem_beams_match_c17_with_axial_stiffness():
     EI, EA, _ = leaf.leaf_properties("seatB")
     v_c17 = _tip_load() / leaf.guided_stiffness(EI, EA)
@@ -65,3 +88,16 @@ def test_fem_beams_match_c17_with_axial_stiffness():
     assert r.converged
     v = -r.q[3 * st.node_index("S") + 1]
     assert v == pytest.approx(v_c17, rel=2e-3)
+
+
+def test_rest_state_is_solved_at_the_runs_step():
+    # MuJoCo clamps an equality's time constant to 2·dt and a closure's rest violation scales
+    # with its square: a rest state solved at another step would kick the welded leaf tip
+    # (23 g of horizontal seat acceleration at n = 16 before this was fixed).  At rest with
+    # no deck motion the seat must stay at rest.
+    from sms_mj.simulate import simulate
+
+    model = seat_from_structure(structure.parse(leaf.document("seatB", n=16), "seat B"), seat_node="S")
+    res = simulate(model, None, duration=0.02, record_bodies=False)
+    assert res.dt < 1e-4  # the case the fix is about
+    assert np.max(np.abs(res.seat_acc)) < 1e-3 * 9.81

@@ -14,7 +14,7 @@ from sms_mj import seats
 from sms_mj.analysis import linearised_modes
 from sms_mj.errors import InputError
 from sms_mj.models.from_structure import seat_from_structure
-from sms_mj.seats import export, rail, seat_a
+from sms_mj.seats import export, leaf, rail, seat_a
 from sms_mj.seats.toml_text import dumps
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -161,3 +161,14 @@ def test_issue_command_simulate_library_seat_in_both_solvers():
     for k in ("min_spring_length_m", "max_spring_length_m"):
         assert mj[k] == pytest.approx(fe[k], abs=2e-3)
     assert mj["time_of_peak_s"] == pytest.approx(fe["time_of_peak_s"], abs=5e-3)
+
+
+def test_hinge_factor_out_of_range_is_refused(tmp_path):
+    doc = leaf.document("seatB", n=4)
+    doc["seat"]["hinge_factor"] = 2.5
+    p = tmp_path / "b.toml"
+    p.write_text(dumps(doc))
+    r = _cli("simulate", "--seat", str(p), "--json", "--out", str(tmp_path / "o"))
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert "'hinge_factor': 2.5 is outside the accepted range 0.5–1.5" in r.stderr and "b.toml" in r.stderr
+    assert not (tmp_path / "o").exists()
