@@ -7,6 +7,7 @@ import mujoco
 import numpy as np
 from scipy import linalg
 
+from . import timestep as _timestep
 from .physics import SeatPhysics
 from .simulate import simulate, static_equilibrium
 
@@ -37,6 +38,9 @@ def _equality_jacobian(m, d, q, eps=1e-7):
     return J
 
 
+LIN_DT = 1e-4  # s
+
+
 def linearised_modes(model, *, qpos=None, eps=1e-6):
     """Modes of the model linearised about its static equilibrium (hinge/slide joints).
 
@@ -45,8 +49,12 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     ``undamped_hz`` (sorted, from the eigenvalues of −∂s̈/∂s, i.e. M⁻¹K as in eq. F.16),
     ``damped`` (list of {f_n_hz, zeta, f_d_hz} from the first-order system, one per mode).
     """
-    q0 = static_equilibrium(model) if qpos is None else qpos
-    m = model.compile()
+    # compiled at the step the rest state is solved at (static_equilibrium's 1e-4 s): a closure's
+    # rest violation scales with the square of its time constant (clamped to 2·dt), so a rest
+    # state from another step is not at rest here; for seat B's welded leaves (n = 24) that
+    # mismatch put the first frequency 6 % above the FEM's and the FFT's
+    q0 = static_equilibrium(model, dt=LIN_DT) if qpos is None else qpos
+    m = model.compile(dt=LIN_DT)
     d = SeatPhysics(model, m).d
     nv = m.nv
     Aq = np.empty((nv, nv))
@@ -97,22 +105,32 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     return dict(undamped_hz=undamped, damped=sorted(damped, key=lambda x: x["f_n_hz"]))
 
 
-def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3):
+def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_steps=1_000_000):
     """Frequencies of the peaks of the FFT of an undamped free response, Hz.
 
     The dampers are removed, the seat is released from its static equilibrium with a small
     initial displacement along every linearised mode, and the FFT (Hann window, ×8 zero
     padding, parabolic peak interpolation) of the seat's relative displacement (x and z summed
     in power) is searched for its ``n_peaks`` largest peaks.  Returns a sorted list.
+
+    duration (s): default 30 periods of the lowest linearised mode (5–120 s), shortened to
+    ``max_steps`` steps of the model's own step but never below 8 periods (a stiff leaf chain
+    steps at ~4e-6 s; 8 periods still leave the Hann peak 4 bins from its neighbours).
     """
     free = model.without_dampers()
     lin = linearised_modes(free)
     f_lo = max(min(f for f in lin["undamped_hz"] if f > 0), 1e-3)
-    if duration is None:
-        duration = min(max(30.0 / f_lo, 5.0), 120.0)
     q0 = static_equilibrium(free)
     m = free.compile()
-    d = SeatPhysics(free, m).d
+    ph = SeatPhysics(free, m)
+    d = ph.d
+    if duration is None:
+        duration = min(max(30.0 / f_lo, 5.0), 120.0)
+        d.qpos[:] = q0
+        mujoco.mj_forward(m, d)
+        h = _timestep.choose(free, ph)[0]
+        if duration / h > max_steps:
+            duration = max(max_steps * h, 8.0 / f_lo)
     # a small displacement along the unconstrained directions excites every mode
     Jeq = _equality_jacobian(m, d, q0)
     N = linalg.null_space(Jeq) if Jeq.shape[0] else np.eye(m.nv)

@@ -964,9 +964,12 @@ def parser():
     _common(cs)
     cs.set_defaults(func=cmd_case_study)
 
-    ss = sub.add_parser("seat-study", help="seat A geometry and frequency studies of section 5.3 (CSV + PNG with --out)")
-    ss.add_argument("--study", required=True, choices=("stroke", "height", "frequency-map", "occupant-mass"),
-                    help="stroke (fig. 5.7), height (5.8), frequency-map (5.10), occupant-mass (5.11)")
+    ss = sub.add_parser("seat-study", help="seat A geometry and frequency studies of section 5.3, seat B's segment "
+                        "convergence (CSV + PNG with --out)")
+    ss.add_argument("--study", required=True,
+                    choices=("stroke", "height", "frequency-map", "occupant-mass", "leaf-segments"),
+                    help="stroke (fig. 5.7), height (5.8), frequency-map (5.10), occupant-mass (5.11), "
+                         "leaf-segments (seat B's chain against n, C.17 and the FEM)")
     ss.add_argument("--n", type=int, default=11, help="frequency-map: grid points per axis (default 11)")
     _common(ss)
     ss.set_defaults(func=cmd_seat_study)

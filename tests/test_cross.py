@@ -16,6 +16,8 @@ from tests.conftest import FULL
     ("seatE", ("half-sine 4 g 300 ms", {"kind": "half-sine", "peak_g": 4, "duration_ms": 300}), True),
     # the leaf-spring chain (rigid finite elements vs co-rotational beams), large deflection
     ("seatC", ("half-sine 5 g 250 ms", {"kind": "half-sine", "peak_g": 5, "duration_ms": 250}), False),
+    # clamped-clamped leaves, welded loop, ~215 mm of leaf deflection (n = 24 per leaf)
+    ("seatB", ("half-sine 7 g 150 ms", {"kind": "half-sine", "peak_g": 7, "duration_ms": 150}), False),
 ])
 def test_mujoco_and_fem_agree(seat, case, stops):
     r = cross.compare(seat, *case)

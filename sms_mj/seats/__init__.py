@@ -17,12 +17,10 @@ from . import leaf, rail, seat_a
 
 DATA = Path(__file__).resolve().parent / "data"
 
-# Seat B (clamped–clamped leaves, sms_mj.seats.leaf.document("seatB")) is built by the
-# generator but not registered: its MuJoCo segment chain does not yet pass the cross-check
-# (see sms_mj/seats/leaf.py).
 SEATS = {
     "seatA-coil": (lambda **kw: seat_a.document(spring="coil", **kw), lambda: seat_a.header("coil")),
     "seatA-gas": (lambda **kw: seat_a.document(spring="gas", **kw), lambda: seat_a.header("gas")),
+    "seatB": (lambda **kw: leaf.document("seatB", **kw), lambda: leaf.header("seatB")),
     "seatC": (lambda **kw: leaf.document("seatC", **kw), lambda: leaf.header("seatC")),
     "seatD": (lambda **kw: rail.document("seatD", **kw), lambda: rail.header("seatD")),
     "seatE": (lambda **kw: rail.document("seatE", **kw), lambda: rail.header("seatE")),
@@ -76,4 +74,4 @@ def summary(name):
             "source": s.seat.get("source", ""), "seat_node": s.seat["seat_node"], "spring": s.seat.get("spring"),
             "occupant_kg": s.seat.get("occupant_kg"), "setting_pct": s.seat.get("setting_pct"),
             "setting_element": s.seat.get("setting_element"), "setting_force_N": s.seat.get("setting_force_N"),
-            "mass_kg": float(np.sum(s.masses["m"])), "elements": els}
+            "mass_kg": float(np.sum(s.masses["m"])), "hinge_factor": s.seat.get("hinge_factor"), "elements": els}

@@ -44,7 +44,9 @@ def readme(name):
              + (f"setting {info['setting_pct']:g} % (element `{info['setting_element']}`, balancing force "
                 f"{info['setting_force_N']:.1f} N at the top)" if info["setting_element"] else
                 "no setting (the leaves are not adjustable)")
-             + f"; total mass {info['mass_kg']:g} kg.", "",
+             + f"; total mass {info['mass_kg']:g} kg."
+             + (f"  MuJoCo hinge factor {info['hinge_factor']:.6g} (`[seat] hinge_factor`, derived below)."
+                if info.get("hinge_factor") is not None else ""), "",
              "| element | type | nodes | parameters (SI) |", "| --- | --- | --- | --- |"]
     for nm, e in info["elements"].items():
         par = ", ".join(f"{k} = {v:.6g}" for k, v in e.items() if k not in ("type", "nodes"))
@@ -70,7 +72,8 @@ def draw(st, path, *, title=None):
     for i, n in enumerate(st.node_names):
         fixed = st.fixed[i, 0] and st.fixed[i, 1]
         ax.plot(*st.X[i], "s" if fixed else "o", color="k" if fixed else "tab:green", ms=6)
-        ax.annotate(n, st.X[i], textcoords="offset points", xytext=(4, 4))
+        if len(st.node_names) <= 20 or "_" not in n:  # long leaf chains: ends only
+            ax.annotate(n, st.X[i], textcoords="offset points", xytext=(4, 4))
     ax.axhline(0.0, color="0.6", lw=1)
     ax.set_aspect("equal")
     ax.set_xlabel("x (forward), m")

@@ -41,15 +41,13 @@ but moved the rebound after a bottoming further from the FEM (measured; the real
 changes that rebound by 0.1 mm in the FEM).  Seat C's pinned leaves carry a cantilever
 moment (midpoint-rule factor 1 − 1/(4n²), 0.4 % at n = 8); left uncorrected, it passes.
 
-Status: seat C is in the library and passes the MuJoCo ⇄ FEM cross-check.  Seat B is not yet
-registered.  Measured with n = 16 in both solvers (hinge correction on, the rest-state kick
-fixed, see ``sms_mj.simulate._cached_static``): six of the nine cross-check cases pass; the
-three hardest bottoming pulses (6 g/200 ms, 7 g/150 ms, 8 g/100 ms) differ by 1.6–3.9 mm in
-the rebound's extreme spring length (tolerance 2 mm) while peaks agree within 2.4 %.  Both
-solvers are still discretisation-limited there: the FEM's rebound moves 1.2 mm from n = 16
-to 32 and 0.3 mm from 32 to 64 (second order), MuJoCo's moves up to 1.7 mm from 16 to 24, and
-at n = 24 a MuJoCo pulse case takes one to two minutes (the hinge modes set the step, the
-cost grows as n³).  See the README's seat-B section for the numbers.
+Status: seats B and C are in the library and pass the MuJoCo ⇄ FEM cross-check.  Seat B
+runs with n = 24 elements per leaf in both solvers: at n = 16 (hinge correction on) the three
+hardest pulses differed by 1.6–3.9 mm in the rebound's extreme spring length (tolerance
+2 mm) at ~215 mm of leaf deflection, and both solvers were still converging there (the FEM's
+rebound moved 1.2 mm from n = 16 to 32 and 0.3 mm from 32 to 64; MuJoCo's up to 1.7 mm from
+16 to 24).  The price is speed: the stiff hinge modes of short segments set MuJoCo's step
+(4e-6 s at n = 24; the cost grows as n³), so a 1.3 s pulse takes about a minute on one core.
 """
 from __future__ import annotations
 
@@ -60,7 +58,7 @@ LENGTH, WIDTH, SPACING = 0.6, 0.15, 0.10
 RHO = 1900.0
 STROKES = {"seatB": 0.150, "seatC": 0.200}
 PLATES = {"seatB": 1, "seatC": 4}
-N_DEFAULT, N_DEFAULT_B = 8, 16
+N_DEFAULT, N_DEFAULT_B = 8, 24
 SEAT, OCCUPANT, TIP = 18.0, 70.0, 1.0
 STOP_ZONE = 0.004
 
@@ -84,7 +82,7 @@ def hinge_factor(n):
 
 
 def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True):
-    """Structure document (dict) of seat B or C with ``n`` elements per leaf (default: 16 for
+    """Structure document (dict) of seat B or C with ``n`` elements per leaf (default: 24 for
     seat B, 8 for seat C).  corrected: seat B's hinge correction (module docstring)."""
     if n is None:
         n = N_DEFAULT_B if name == "seatB" else N_DEFAULT

@@ -15,6 +15,11 @@
   seat would rest on the deck) or is not stable are left out (NaN).
 * :func:`occupant_mass_study` — the first frequency against the occupant mass (figure 5.11) at
   a fixed pressure (0 % setting) and with the pressure following the occupant (100 %).
+* :func:`segment_study` — seat B's leaves: the MuJoCo segment chain against the segment count
+  n, (a) in the linear range against eq. C.17 (uncorrected chain: its rigid-axial limit
+  24 EI/L³; corrected chain, hinges (1 − 1/n²) EI/ℓ: the same; the FEM's co-rotational beams:
+  the full formula with EA), with the observed order between successive n.  (Large
+  deflections are compared in the MuJoCo ⇄ FEM cross-check, where seat B runs with n = 24.)
 
 All lengths in m, angles in degrees in the outputs, frequencies in Hz.
 """
@@ -136,7 +141,74 @@ def occupant_mass_study(masses=tuple(range(40, 131, 10))):
     return {"rows": rows}
 
 
-STUDIES = ("stroke", "height", "frequency-map", "occupant-mass")
+STUDIES = ("stroke", "height", "frequency-map", "occupant-mass", "leaf-segments")
+
+
+SEGMENT_COUNTS = (2, 4, 8, 16)
+
+
+def _sag(doc, solver):
+    """Static sag of seat node S (m, positive down) of a seat B document in one solver."""
+    import mujoco
+    from fem_reference import assembly, static
+    from fem_reference import structure as fstructure
+
+    from ..models.from_structure import seat_from_structure
+    from ..simulate import static_equilibrium
+    from . import leaf
+
+    st = fstructure.parse(doc, f"seat B, {doc['gravity']:.4g} m/s²")
+    if solver == "fem":
+        r = static.solve(assembly.Model(st), steps=40)
+        if not r.converged:
+            raise RuntimeError(r.message)
+        return -float(r.q[3 * st.node_index("S") + 1])
+    model = seat_from_structure(st, seat_node="S")
+    m = model.compile()
+    d = mujoco.MjData(m)
+    d.qpos[:] = static_equilibrium(model)
+    mujoco.mj_forward(m, d)
+    return 0.5 * leaf.SPACING - float(d.site_xpos[m.site("S").id][2])
+
+
+def segment_study(counts=SEGMENT_COUNTS, *, g_small=0.981):
+    """Seat B's segment-chain convergence (module docstring) at a tenth of gravity (7 mm of
+    sag, linear to ~1e-4).  Rows per n: relative errors (sag / closed form − 1) and, from the
+    second row on, the observed order log2(e(n/2)/e(n)) of the uncorrected chain."""
+    from . import leaf
+
+    EI, EA, _ = leaf.leaf_properties("seatB")
+
+    def doc(n, g, corrected, light=False):
+        d = leaf.document("seatB", n=n, corrected=corrected)
+        d["gravity"] = g
+        if light:  # C.17 carries tip loads only: the leaves' self-weight scaled to 3e-4 of the load
+            for e in d["element"]:
+                if e["name"].startswith("leaf"):
+                    e["rho"] *= 1e-2
+        return d
+
+    base = doc(2, g_small, True, light=True)
+    stop = next(e for e in base["element"] if e["name"] == "stops")
+    y = {nd["name"]: nd["y"] for nd in base["node"]}
+    P = g_small * (leaf.SEAT + leaf.OCCUPANT + 2 * leaf.TIP)
+
+    def closed(k):  # k v = P − k0 (L0 − d0 + v): the stop element's weak linear core included
+        return (P - stop["k0"] * (stop["L0"] - (y["S"] - y["D"]))) / (k + stop["k0"])
+
+    v_rigid, v_c17 = closed(24 * EI / leaf.LENGTH ** 3), closed(leaf.guided_stiffness(EI, EA))
+    rows = []
+    for n in counts:
+        r = {"n": n,
+             "mujoco_uncorrected_vs_c17_rigid_axial": _sag(doc(n, g_small, False, True), "mujoco") / v_rigid - 1,
+             "mujoco_corrected_vs_c17_rigid_axial": _sag(doc(n, g_small, True, True), "mujoco") / v_rigid - 1,
+             "fem_vs_c17": _sag(doc(n, g_small, False, True), "fem") / v_c17 - 1}
+        rows.append(r)
+    key = "mujoco_uncorrected_vs_c17_rigid_axial"
+    rows[0]["order_uncorrected"] = None
+    for a, b in zip(rows, rows[1:]):
+        b["order_uncorrected"] = math.log2(abs(a[key]) / abs(b[key]))
+    return {"rows": rows, "c17_sag_m": v_c17, "c17_rigid_axial_sag_m": v_rigid}
 
 
 def _figure():
@@ -214,6 +286,25 @@ def write_outputs(study, res, out):
         ax.set_title("Seat A gas: frequency against mass (cf. figure 5.11)")
         ax.legend()
         png("occupant_mass.png", fig)
+    elif study == "leaf-segments":
+        r = res["rows"]
+        keys = list(r[-1])
+        write_csv(out / "leaf_segments.csv", keys,
+                  [np.array([np.nan if x[k] is None else x[k] for x in r], float) for k in keys])
+        files.append("leaf_segments.csv")
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        n = np.array([x["n"] for x in r], float)
+        for k, lab in (("mujoco_uncorrected_vs_c17_rigid_axial", "MuJoCo chain, hinges EI/ℓ, vs C.17 (A → ∞)"),
+                       ("mujoco_corrected_vs_c17_rigid_axial", "MuJoCo chain, hinges (1 − 1/n²) EI/ℓ, vs C.17 (A → ∞)"),
+                       ("fem_vs_c17", "FEM co-rotational beams vs C.17")):
+            e = np.abs([np.nan if x[k] is None else x[k] for x in r])
+            ax.loglog(n, np.where(e > 0, e, np.nan), "o-", label=lab)
+        ax.loglog(n, 1 / n ** 2, "k--", lw=1, label="1/n²")
+        ax.set_xlabel("elements per leaf, n")
+        ax.set_ylabel("|relative error of the seat's static sag|")
+        ax.set_title("Seat B leaves: segment-chain convergence")
+        ax.legend(fontsize=6)
+        png("leaf_segments.png", fig)
     return files
 
 
@@ -227,4 +318,6 @@ def run(study, *, n=11):
         return frequency_map(n_L13=n, n_Lj=n)
     if study == "occupant-mass":
         return occupant_mass_study()
+    if study == "leaf-segments":
+        return segment_study()
     raise InputError(f"--study {study!r}: accepted {', '.join(STUDIES)}")

@@ -172,3 +172,17 @@ def test_hinge_factor_out_of_range_is_refused(tmp_path):
     assert r.returncode == 2 and r.stderr.count("\n") == 1
     assert "'hinge_factor': 2.5 is outside the accepted range 0.5–1.5" in r.stderr and "b.toml" in r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_seat_b_first_frequency_linearised_matches_the_fem():
+    # the welded leaf loop: linearised about a rest state solved at the linearisation's own
+    # step (a mismatch put it 6 % above the FEM at n = 24); the FEM's modal analysis of the
+    # same file is the independent reference (leaves' axial give: ~0.3 % in frequency)
+    from fem_reference import assembly, modal
+    from fem_reference.static import model_with_loads
+
+    st = seats.load("seatB")
+    f_mj = linearised_modes(seat_from_structure(st, seat_node="S").without_dampers())["undamped_hz"][0]
+    fm = assembly.Model(st)
+    f_fem = modal.modes(model_with_loads(fm, P=np.zeros(fm.ndof)), count=1).frequencies_hz[0]
+    assert f_mj == pytest.approx(f_fem, rel=0.01)

@@ -46,3 +46,16 @@ def test_frequency_map_small_grid_marks_what_cannot_be_assembled():
 def test_seat_study_rejects_bad_grid(tmp_path):
     r = _cli("seat-study", "--study", "frequency-map", "--n", "1000", "--out", str(tmp_path / "o"))
     assert r.returncode == 2 and "--n 1000" in r.stderr and not (tmp_path / "o").exists()
+
+
+def test_leaf_segment_study_orders_and_correction():
+    # closed-form references (eq. C.17 with the stop's weak linear core) are built inside the
+    # study from the thesis' formula; here: the uncorrected chain's error is −1/n² (derived for
+    # midpoint hinges), observed order 2, and the corrected chain and the FEM meet C.17
+    res = studies.segment_study(counts=(2, 4))
+    r2, r4 = res["rows"]
+    assert r2["mujoco_uncorrected_vs_c17_rigid_axial"] == pytest.approx(-1 / 4, rel=0.01)
+    assert r4["mujoco_uncorrected_vs_c17_rigid_axial"] == pytest.approx(-1 / 16, rel=0.02)
+    assert r4["order_uncorrected"] == pytest.approx(2.0, abs=0.05)
+    for r in (r2, r4):
+        assert abs(r["mujoco_corrected_vs_c17_rigid_axial"]) < 5e-4 and abs(r["fem_vs_c17"]) < 5e-4
