@@ -16,6 +16,10 @@ the same occupant and the same spring preload)::
     hinge_factor = 1.0           MuJoCo only (0.5–1.5): scales the EI/ℓ hinges of its rigid
                                  finite element chains (a discretisation correction, see
                                  sms_mj.seats.leaf); the FEM ignores it
+    axial_element = "..."        MuJoCo only: a beam element whose rigid segment also gets an
+    axial_k = 2.0e7              axial slide of stiffness axial_k (N/m), the axial give of a
+                                 closed leaf loop (rigid segments have none); the FEM's beams
+                                 have their own EA and ignore both
     title, source                free text
 
 Setting (a departure: the thesis only says "the initial pressure is adjusted as a
@@ -47,7 +51,7 @@ from __future__ import annotations
 import numpy as np
 
 SEAT_KEYS = {"seat_node", "spring", "occupant_node", "occupant_kg", "setting_pct", "setting_element",
-             "title", "source", "rigid", "hinge_factor"}
+             "title", "source", "rigid", "hinge_factor", "axial_element", "axial_k"}
 HINGE_FACTOR = (0.5, 1.5)
 OCCUPANT_KG = (30.0, 200.0)
 SETTING_PCT = (0.0, 200.0)

@@ -261,6 +261,7 @@
                           <body name="leaf2_12" pos="0.025 0 0">
                             <inertial pos="0.0125 0 0" mass="0.05244" diaginertia="2.73125e-06 2.73125e-06 2.73125e-06"/>
                             <joint name="hinge_leaf2_12" stiffness="4478.21" axis="0 -1 0"/>
+                            <joint name="axial_leaf2_12" type="slide" stiffness="2.04666e+07" axis="1 0 0"/>
                             <geom size="0.0024 0.00625" pos="0.00625 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                             <site name="L2_12" pos="0.0125 0 0"/>
                             <site name="leaf2_12_end" pos="0.0125 0 0"/>

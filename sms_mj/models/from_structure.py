@@ -34,7 +34,8 @@ Mapping (FEM plane (x, y) → MuJoCo (x, z); a FEM rotation counter-clockwise = 
   inertia ρAℓ·ℓ²/12 (which the lumped FEM mass lacks; it vanishes as ℓ²).  The guided-beam stiffness
   error is 1/n² for n elements (cantilever: −1/(4n²)); a test measures the order against
   eq. C.17.  ``[seat] hinge_factor`` scales every hinge (seat B: the correction that makes
-  its chain's linear stiffness exact, :mod:`sms_mj.seats.leaf`).  Beams named in ``[seat] rigid`` get no hinge (welded); where a beam meets a bar
+  its chain's linear stiffness exact, :mod:`sms_mj.seats.leaf`); ``[seat] axial_element`` /
+  ``axial_k`` give one segment an axial slide (a closed leaf loop's axial give).  Beams named in ``[seat] rigid`` get no hinge (welded); where a beam meets a bar
   it is pinned.  A beam that closes a loop closes at its end node with a weld (rotation
   continuous there) or a point constraint (pinned); it carries its half-mass at that node,
   as a massless closing body would make the constraint soft.
@@ -79,6 +80,9 @@ def seat_from_structure(s, *, seat_node, name=None):
     X = s.X
     rigid = set((s.seat or {}).get("rigid", []))
     hinge_factor = float((s.seat or {}).get("hinge_factor", 1.0))
+    axial = ((s.seat or {}).get("axial_element"), float((s.seat or {}).get("axial_k", 0.0)))
+    if axial[0] is not None and axial[0] in rigid:
+        raise InputError(f"{where}: [seat] axial_element {axial[0]!r} is a rigid beam")
     members, tendons = [], []  # members: dict(name, a, b, kind 'bar'|'beam', m, half)
     for g in s.groups:
         for k, nm in enumerate(g.names):
@@ -233,6 +237,9 @@ def seat_from_structure(s, *, seat_node, name=None):
             if bd["stiffness"] is not None:
                 body.add_joint(name=f"hinge_{nm}", type=HINGE, axis=[0, -1, 0], stiffness=float(bd["stiffness"]))
             d = bd["tip"] - o
+            if nm == axial[0]:  # the loop's axial give, along the segment (it turns with the hinge)
+                u = d / np.linalg.norm(d)
+                body.add_joint(name=f"axial_{nm}", type=SLIDE, axis=[u[0], 0.0, u[1]], stiffness=axial[1])
             pts = [(mass_at[j], X[j] - o) for j, bb in mass_body.items() if bb == nm and mass_at.get(j, 0.0) > 0]
             body_inertial(body, pts, bd.get("j_rot", 0.0))
             visual_geom(body, CAPSULE, [0.004 * scale], fromto=[0, 0, 0, d[0], 0, d[1]])

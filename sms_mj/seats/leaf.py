@@ -35,11 +35,22 @@ the element midpoints x_i = (i + ½) ℓ, ℓ = L/n, so its compliance is the mi
 ∫ M²/EI dx:  Σ ℓ M(x_i)² / EI = P² L³ (1 − 1/n²) / (12 EI), against the exact P² L³ / (12 EI).
 Hinges of stiffness (1 − 1/n²) EI/ℓ make the chain's bending compliance exact for that moment
 (the leaf's small-deflection stiffness then is C.17's A → ∞ limit, 24 EI/L³, for any n; a test
-checks it against the closed form).  The leaves' axial give (the A h² term of C.17, 0.55 %
-of the stiffness) is not folded in: putting it into the hinges matches the linear statics
-but moved the rebound after a bottoming further from the FEM (measured; the real axial give
-changes that rebound by 0.1 mm in the FEM).  Seat C's pinned leaves carry a cantilever
-moment (midpoint-rule factor 1 − 1/(4n²), 0.4 % at n = 8); left uncorrected, it passes.
+checks it against the closed form).  Seat C's pinned leaves carry a cantilever moment
+(midpoint-rule factor 1 − 1/(4n²), 0.4 % at n = 8); left uncorrected, it passes.
+
+Seat B's axial give (``[seat] axial_element`` / ``axial_k``, MuJoCo only).  Rigid segments do
+not stretch, but the closed loop deck–leaf 1–frame–leaf 2–deck needs it: (a) the frame's
+rotation stretches one leaf and shortens the other (the A h² term of C.17, 0.55 % of the
+vertical stiffness), and (b) when both leaves pass their straight shape the weld's
+horizontal row loses every joint that could serve it (a straight chain moves its tip only
+vertically): the rigid loop is singular there.  Without the give, MuJoCo showed up to 600 g
+of unfiltered horizontal seat acceleration after the leaves passed straight at 5 g / 250 ms,
+where the FEM (beams with EA) shows 50 g of real leaf vibration.  One slide along the
+middle segment of leaf 2 (where the guided leaf's chord and tangent coincide) with
+k = EA / (2L), the series axial compliance 2L/EA of the two leaves around the loop, restores
+both: then 54 g against the FEM's 50 g, and the small-deflection stiffness is the full C.17.
+The two leaves' common stretch (the frame moving fore-aft on both leaves, ~150 Hz) is left
+out.
 
 Status: seats B and C are in the library and pass the MuJoCo ⇄ FEM cross-check.  Seat B
 runs with n = 24 elements per leaf in both solvers: at n = 16 (hinge correction on) the three
@@ -81,9 +92,10 @@ def hinge_factor(n):
     return 1.0 - 1.0 / n ** 2
 
 
-def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True):
+def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True, axial=True):
     """Structure document (dict) of seat B or C with ``n`` elements per leaf (default: 24 for
-    seat B, 8 for seat C).  corrected: seat B's hinge correction (module docstring)."""
+    seat B, 8 for seat C).  corrected: seat B's hinge correction; axial: its axial slide
+    (module docstring)."""
     if n is None:
         n = N_DEFAULT_B if name == "seatB" else N_DEFAULT
     if name not in STROKES:
@@ -130,6 +142,8 @@ def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True):
                   "L_min": lmin, "L_max": lmax, "delta_min": STOP_ZONE / (l0 - lmin),
                   "delta_max": STOP_ZONE / (lmax - l0), "k_min": 1.0e6, "k_max": 1.0e6}]
     seat_extra = {"hinge_factor": hinge_factor(n)} if (name == "seatB" and corrected) else {}
+    if name == "seatB" and axial:
+        seat_extra |= {"axial_element": f"leaf2_{max(1, (n + 1) // 2)}", "axial_k": EA / (2 * LENGTH)}
     title = ("Seat B: fixed parallel composite leaf springs and damper (section 5.2.3)" if name == "seatB" else
              "Seat C: fixed/pinned parallel composite leaf springs and damper (table 5.1)")
     return {

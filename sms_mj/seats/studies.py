@@ -17,7 +17,8 @@
   a fixed pressure (0 % setting) and with the pressure following the occupant (100 %).
 * :func:`segment_study` — seat B's leaves: the MuJoCo segment chain against the segment count
   n, (a) in the linear range against eq. C.17 (uncorrected chain: its rigid-axial limit
-  24 EI/L³; corrected chain, hinges (1 − 1/n²) EI/ℓ: the same; the FEM's co-rotational beams:
+  24 EI/L³; corrected chain, hinges (1 − 1/n²) EI/ℓ and the loop's axial slide EA/(2L): the
+  full formula; the FEM's co-rotational beams:
   the full formula with EA), with the observed order between successive n.  (Large
   deflections are compared in the MuJoCo ⇄ FEM cross-check, where seat B runs with n = 24.)
 
@@ -180,7 +181,7 @@ def segment_study(counts=SEGMENT_COUNTS, *, g_small=0.981):
     EI, EA, _ = leaf.leaf_properties("seatB")
 
     def doc(n, g, corrected, light=False):
-        d = leaf.document("seatB", n=n, corrected=corrected)
+        d = leaf.document("seatB", n=n, corrected=corrected, axial=corrected)
         d["gravity"] = g
         if light:  # C.17 carries tip loads only: the leaves' self-weight scaled to 3e-4 of the load
             for e in d["element"]:
@@ -201,7 +202,7 @@ def segment_study(counts=SEGMENT_COUNTS, *, g_small=0.981):
     for n in counts:
         r = {"n": n,
              "mujoco_uncorrected_vs_c17_rigid_axial": _sag(doc(n, g_small, False, True), "mujoco") / v_rigid - 1,
-             "mujoco_corrected_vs_c17_rigid_axial": _sag(doc(n, g_small, True, True), "mujoco") / v_rigid - 1,
+             "mujoco_corrected_vs_c17": _sag(doc(n, g_small, True, True), "mujoco") / v_c17 - 1,
              "fem_vs_c17": _sag(doc(n, g_small, False, True), "fem") / v_c17 - 1}
         rows.append(r)
     key = "mujoco_uncorrected_vs_c17_rigid_axial"
@@ -295,7 +296,7 @@ def write_outputs(study, res, out):
         fig, ax = plt.subplots(figsize=(6, 4.5))
         n = np.array([x["n"] for x in r], float)
         for k, lab in (("mujoco_uncorrected_vs_c17_rigid_axial", "MuJoCo chain, hinges EI/ℓ, vs C.17 (A → ∞)"),
-                       ("mujoco_corrected_vs_c17_rigid_axial", "MuJoCo chain, hinges (1 − 1/n²) EI/ℓ, vs C.17 (A → ∞)"),
+                       ("mujoco_corrected_vs_c17", "MuJoCo chain, hinges (1 − 1/n²) EI/ℓ + axial slide, vs C.17"),
                        ("fem_vs_c17", "FEM co-rotational beams vs C.17")):
             e = np.abs([np.nan if x[k] is None else x[k] for x in r])
             ax.loglog(n, np.where(e > 0, e, np.nan), "o-", label=lab)

@@ -21,7 +21,9 @@ G_SMALL = 0.981  # m/s²: about 7 mm of deflection on 0.6 m leaves, linear to ~1
 
 
 def _doc(n, corrected=False):
-    doc = leaf.document("seatB", n=n, corrected=corrected)
+    # uncorrected: the bare chain (hinges EI/ℓ, axially rigid); corrected: hinges (1 − 1/n²) EI/ℓ
+    # and the loop's axial slide EA/(2L)
+    doc = leaf.document("seatB", n=n, corrected=corrected, axial=corrected)
     doc["gravity"] = G_SMALL
     for e in doc["element"]:
         if e["name"].startswith("leaf"):
@@ -69,10 +71,11 @@ def test_chain_converges_at_second_order_to_the_rigid_axial_limit_of_c17():
 
 @pytest.mark.parametrize("n", [2, 4, 8])
 def test_hinge_correction_makes_the_chain_exact_for_the_guided_moment(n):
-    # hinges (1 − 1/n²) EI/ℓ: the midpoint-rule compliance equals ∫M²/EI for the linear moment,
-    # so the corrected chain meets C.17's rigid-axial limit at any n (uncorrected: 1/n² off)
-    EI, _, _ = leaf.leaf_properties("seatB")
-    exact = _deflection(24 * EI / leaf.LENGTH ** 3)
+    # hinges (1 − 1/n²) EI/ℓ: the midpoint-rule compliance equals ∫M²/EI for the linear moment;
+    # with the loop's axial slide EA/(2L) the corrected chain meets the full C.17 (the A h² term
+    # included) at any n (uncorrected: 1/n² + 0.55 % off)
+    EI, EA, _ = leaf.leaf_properties("seatB")
+    exact = _deflection(leaf.guided_stiffness(EI, EA))
     # left out of the closed form: the leaves' scaled self-weight (3e-4 of the load, acting at
     # about half the tip's effect) and the geometric non-linearity at 7 mm (~1e-4)
     assert _mujoco_deflection(n, corrected=True) == pytest.approx(exact, rel=5e-4)

@@ -186,3 +186,24 @@ def test_seat_b_first_frequency_linearised_matches_the_fem():
     fm = assembly.Model(st)
     f_fem = modal.modes(model_with_loads(fm, P=np.zeros(fm.ndof)), count=1).frequencies_hz[0]
     assert f_mj == pytest.approx(f_fem, rel=0.01)
+
+
+@pytest.mark.parametrize("change, needle", [
+    ({"axial_k": None}, "'axial_k': axial_element and axial_k go together"),
+    ({"axial_element": "frame1"}, "axial_element 'frame1' is a rigid beam"),
+    ({"axial_element": "damper"}, "'axial_element': 'damper' is not a beam element"),
+    ({"axial_k": -1.0}, "'axial_k'"),
+])
+def test_bad_axial_slide_is_refused(tmp_path, change, needle):
+    doc = leaf.document("seatB", n=4)
+    for k, v in change.items():
+        if v is None:
+            del doc["seat"][k]
+        else:
+            doc["seat"][k] = v
+    p = tmp_path / "b.toml"
+    p.write_text(dumps(doc))
+    r = _cli("simulate", "--seat", str(p), "--json", "--out", str(tmp_path / "o"))
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert needle in r.stderr
+    assert not (tmp_path / "o").exists()

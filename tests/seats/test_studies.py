@@ -58,4 +58,4 @@ def test_leaf_segment_study_orders_and_correction():
     assert r4["mujoco_uncorrected_vs_c17_rigid_axial"] == pytest.approx(-1 / 16, rel=0.02)
     assert r4["order_uncorrected"] == pytest.approx(2.0, abs=0.05)
     for r in (r2, r4):
-        assert abs(r["mujoco_corrected_vs_c17_rigid_axial"]) < 5e-4 and abs(r["fem_vs_c17"]) < 5e-4
+        assert abs(r["mujoco_corrected_vs_c17"]) < 5e-4 and abs(r["fem_vs_c17"]) < 5e-4
