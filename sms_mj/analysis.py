@@ -9,7 +9,7 @@ from scipy import linalg
 
 from . import timestep as _timestep
 from .physics import SeatPhysics
-from .simulate import simulate, static_equilibrium
+from .simulate import REST_DT, simulate, static_equilibrium
 
 
 def _qacc(m, d, q, v):
@@ -38,9 +38,6 @@ def _equality_jacobian(m, d, q, eps=1e-7):
     return J
 
 
-LIN_DT = 1e-4  # s
-
-
 def linearised_modes(model, *, qpos=None, eps=1e-6):
     """Modes of the model linearised about its static equilibrium (hinge/slide joints).
 
@@ -49,12 +46,12 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     ``undamped_hz`` (sorted, from the eigenvalues of −∂s̈/∂s, i.e. M⁻¹K as in eq. F.16),
     ``damped`` (list of {f_n_hz, zeta, f_d_hz} from the first-order system, one per mode).
     """
-    # compiled at the step the rest state is solved at (static_equilibrium's 1e-4 s): a closure's
+    # compiled at the step the rest state is solved at (static_equilibrium's REST_DT): a closure's
     # rest violation scales with the square of its time constant (clamped to 2·dt), so a rest
     # state from another step is not at rest here; for seat B's welded leaves (n = 24) that
     # mismatch put the first frequency 6 % above the FEM's and the FFT's
-    q0 = static_equilibrium(model, dt=LIN_DT) if qpos is None else qpos
-    m = model.compile(dt=LIN_DT)
+    q0 = static_equilibrium(model, dt=REST_DT) if qpos is None else qpos
+    m = model.compile(dt=REST_DT)
     d = SeatPhysics(model, m).d
     nv = m.nv
     Aq = np.empty((nv, nv))
@@ -105,7 +102,7 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     return dict(undamped_hz=undamped, damped=sorted(damped, key=lambda x: x["f_n_hz"]))
 
 
-def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_steps=1_000_000):
+def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_steps=1_000_000, f_lo=None):
     """Frequencies of the peaks of the FFT of an undamped free response, Hz.
 
     The dampers are removed, the seat is released from its static equilibrium with a small
@@ -116,11 +113,13 @@ def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_step
     duration (s): default 30 periods of the lowest linearised mode (5–120 s), shortened to
     ``max_steps`` steps of the model's own step but never below 8 periods (a stiff leaf chain
     steps at ~4e-6 s; 8 periods still leave the Hann peak 4 bins from its neighbours).
+    f_lo (Hz): the lowest undamped linearised frequency when the caller has it (dampers do not
+    change it); linearised here otherwise.
     """
     free = model.without_dampers()
-    lin = linearised_modes(free)
-    f_lo = max(min(f for f in lin["undamped_hz"] if f > 0), 1e-3)
     q0 = static_equilibrium(free)
+    if f_lo is None:
+        f_lo = _lowest(linearised_modes(free, qpos=q0)["undamped_hz"])
     m = free.compile()
     ph = SeatPhysics(free, m)
     d = ph.d
@@ -162,7 +161,13 @@ def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_step
     return sorted(out)
 
 
+def _lowest(freqs_hz):
+    """The lowest positive frequency (Hz), at least 1e-3 Hz."""
+    return max(min(f for f in freqs_hz if f > 0), 1e-3)
+
+
 def natural_frequencies(model):
     """Both estimates side by side: {'linearised_hz', 'damped', 'fft_hz'}."""
     lin = linearised_modes(model)
-    return dict(linearised_hz=lin["undamped_hz"], damped=lin["damped"], fft_hz=fft_frequencies(model))
+    return dict(linearised_hz=lin["undamped_hz"], damped=lin["damped"],
+                fft_hz=fft_frequencies(model, f_lo=_lowest(lin["undamped_hz"])))

@@ -18,6 +18,9 @@ from . import timestep as _timestep
 _WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQPOS)
 
 
+REST_DT = 1e-4  # s: the largest step a rest state is solved at (static_equilibrium)
+
+
 def static_equilibrium(model, *, with_loads=False, extra_load=None, qpos0=None, dt=1e-3):
     """Static equilibrium under gravity, spring preload and (optionally) the static loads.
 
@@ -31,7 +34,7 @@ def static_equilibrium(model, *, with_loads=False, extra_load=None, qpos0=None, 
     loads = model.loads if extra_load is None else extra_load
     # no step is taken here: a tiny step lifts MuJoCo's 2·dt floor on the constraints' time
     # constant, so the rest state is that of (nearly) hard constraints
-    m.opt.timestep = min(dt, 1e-4)
+    m.opt.timestep = min(dt, REST_DT)
 
     def set_loads():
         d.xfrc_applied[:] = 0
@@ -103,7 +106,7 @@ def _cached_static(model, dt=1e-3, qpos0=None):
     The step matters where the model has equality constraints: MuJoCo clamps their time
     constant to 2·dt, and a closure's rest violation scales with its square, so a rest state
     solved at another step starts the run with a spurious closure force (a kick)."""
-    h = min(float(dt), 1e-4)
+    h = min(float(dt), REST_DT)
     key = (tuple(model.equality_solref), tuple(model.equality_solimp), model.gravity, h)
     cache = model.__dict__.setdefault("_static_cache", {})
     if key not in cache:
@@ -224,7 +227,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration, dt=None, in
         ph.d.qpos[:] = q0
     h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=deck.shortest_feature())
     m.opt.timestep = h
-    if initial_qpos is None and start == "static" and m.neq > 0 and h < 1e-4:
+    if initial_qpos is None and start == "static" and m.neq > 0 and h < REST_DT:
         q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
     d = ph.d
     mujoco.mj_resetData(m, d)

@@ -58,7 +58,7 @@ hardest pulses differed by 1.6–3.9 mm in the rebound's extreme spring length (
 2 mm) at ~215 mm of leaf deflection, and both solvers were still converging there (the FEM's
 rebound moved 1.2 mm from n = 16 to 32 and 0.3 mm from 32 to 64; MuJoCo's up to 1.7 mm from
 16 to 24).  The price is speed: the stiff hinge modes of short segments set MuJoCo's step
-(4e-6 s at n = 24; the cost grows as n³), so a 1.3 s pulse takes about a minute on one core.
+(3.7e-6 s at n = 24; the cost grows as n³), so a 1.3 s pulse takes one to two minutes on one core.
 """
 from __future__ import annotations
 

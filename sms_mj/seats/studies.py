@@ -17,9 +17,9 @@
   a fixed pressure (0 % setting) and with the pressure following the occupant (100 %).
 * :func:`segment_study` — seat B's leaves: the MuJoCo segment chain against the segment count
   n, (a) in the linear range against eq. C.17 (uncorrected chain: its rigid-axial limit
-  24 EI/L³; corrected chain, hinges (1 − 1/n²) EI/ℓ and the loop's axial slide EA/(2L): the
-  full formula; the FEM's co-rotational beams:
-  the full formula with EA), with the observed order between successive n.  (Large
+  24 EI/L³; corrected chain, hinges (1 − 1/n²) EI/ℓ and the loop's axial slide EA/(2L), and
+  the FEM's co-rotational beams: the full formula with EA), with the observed order between
+  successive n.  (Large
   deflections are compared in the MuJoCo ⇄ FEM cross-check, where seat B runs with n = 24.)
 
 All lengths in m, angles in degrees in the outputs, frequencies in Hz.
