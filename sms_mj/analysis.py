@@ -102,7 +102,7 @@ def linearised_modes(model, *, qpos=None, eps=1e-6):
     return dict(undamped_hz=undamped, damped=sorted(damped, key=lambda x: x["f_n_hz"]))
 
 
-def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_steps=1_000_000, f_lo=None):
+def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-5, max_steps=1_000_000, f_lo=None):
     """Frequencies of the peaks of the FFT of an undamped free response, Hz.
 
     The dampers are removed, the seat is released from its static equilibrium with a small
@@ -113,6 +113,9 @@ def fft_frequencies(model, *, duration=None, n_peaks=3, amplitude=1e-3, max_step
     duration (s): default 30 periods of the lowest linearised mode (5–120 s), shortened to
     ``max_steps`` steps of the model's own step but never below 8 periods (a stiff leaf chain
     steps at ~4e-6 s; 8 periods still leave the Hann peak 4 bins from its neighbours).
+    amplitude (m or rad per null-space coordinate): small enough to stay linear — at 1e-3 seat
+    B's 48 leaf hinges vibrate so hard that their non-linear coupling beat the seat's motion
+    (FFT peaks at 0.22, 1.27, 1.97 Hz against the linearised and FEM 1.83 Hz).
     f_lo (Hz): the lowest undamped linearised frequency when the caller has it (dampers do not
     change it); linearised here otherwise.
     """

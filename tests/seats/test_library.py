@@ -207,3 +207,18 @@ def test_bad_axial_slide_is_refused(tmp_path, change, needle):
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
     assert needle in r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_seat_b_fft_frequency_matches_the_fem():
+    # the FFT of a free response (MuJoCo) against the FEM's modal analysis of the same file: a
+    # kick large enough to drive the leaves non-linear once put the FFT's peaks at 0.22–1.97 Hz
+    from fem_reference import assembly, modal
+    from fem_reference.static import model_with_loads
+
+    from sms_mj.analysis import fft_frequencies
+
+    st = seats.load("seatB")
+    fm = assembly.Model(st)
+    f_fem = modal.modes(model_with_loads(fm, P=np.zeros(fm.ndof)), count=1).frequencies_hz[0]
+    f_fft = fft_frequencies(seat_from_structure(st, seat_node="S"), n_peaks=1)
+    assert f_fft[0] == pytest.approx(f_fem, rel=0.01)
