@@ -15,7 +15,7 @@ from pathlib import Path
 import fem_reference
 from fem_reference import assembly, dynamic, structure
 from sms_mj.models import build
-from sms_mj.simulate import simulate
+from sms_mj.engine.simulate import simulate
 
 DURATION = 5.0
 ROUNDS = 3

@@ -14,9 +14,11 @@ import time
 import mujoco
 import numpy as np
 
-from sms_mj import G, native
+from sms_mj import G
+
+from sms_mj.engine import native
 from sms_mj.models import build
-from sms_mj.simulate import static_equilibrium
+from sms_mj.engine.simulate import static_equilibrium
 
 NSTEP = 20000
 ROUNDS = 7

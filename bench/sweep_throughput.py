@@ -31,8 +31,8 @@ def raw_rate(dt, seconds=20.0):
     import numpy as np
     from mujoco import rollout
 
-    from sms_mj import native
-    from sms_mj.simulate import static_equilibrium
+    from sms_mj.engine import native
+    from sms_mj.engine.simulate import static_equilibrium
 
     model, _ = sweep.build_model(SPEC["model"], {"setting_pct": 75.0})
     m = model.compile(dt=dt)

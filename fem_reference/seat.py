@@ -50,6 +50,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from fem_reference.errors import StructureError
+
 SEAT_KEYS = {"seat_node", "spring", "occupant_node", "occupant_kg", "setting_pct", "setting_element",
              "title", "source", "rigid", "hinge_factor", "axial_element", "axial_k"}
 HINGE_FACTOR = (0.5, 1.5)
@@ -90,7 +92,7 @@ def mechanism_mode(X, fixed, members):
     rank = int(np.sum(sv > tol))
     dof = len(cols) - rank
     if dof != 1:
-        raise ValueError(f"the rigid members and supports leave {dof} degrees of freedom (a setting needs exactly 1)")
+        raise StructureError(f"the rigid members and supports leave {dof} degrees of freedom (a setting needs exactly 1)")
     q = np.zeros(2 * n)
     q[cols] = vt[-1]
     return q.reshape(n, 2)
@@ -104,7 +106,7 @@ def balance_force(X, fixed, members, mass_nodes, mass_values, gravity, element_n
     e = (X[b] - X[a]) / np.linalg.norm(X[b] - X[a])
     dL = float(e @ (q[b] - q[a]))
     if abs(dL) < 1e-12:
-        raise ValueError("the element does not change length when the mechanism moves")
+        raise StructureError("the element does not change length when the mechanism moves")
     work = gravity * float(sum(m * q[j, 1] for j, m in zip(mass_nodes, mass_values)))
     return work / dL
 

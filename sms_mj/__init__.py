@@ -1,4 +1,58 @@
-"""sms-mj: shock-mitigating seats on a moving deck, simulated in MuJoCo."""
+"""sms-mj: shock-mitigating seats on a moving deck, simulated in MuJoCo.
+
+The public API (imported on first use, so that :mod:`sms_mj.injury` works without MuJoCo)::
+
+    import sms_mj
+    seat = sms_mj.load_model("seatA-gas", setting_pct=100, occupant_kg=70)
+    res = sms_mj.simulate(seat, sms_mj.half_sine(peak_g=5, duration_ms=250))
+    print(res.summary.peak_seat_accel_g)
+
+Packages: :mod:`~sms_mj.engine` (native callback, deck, physics, time step, simulate, modes),
+:mod:`~sms_mj.elements` (force laws), :mod:`~sms_mj.models` (registry and builders),
+:mod:`~sms_mj.seats` (the seat library), :mod:`~sms_mj.waves` (pulses, impacts, sea states,
+filters), :mod:`~sms_mj.injury` (metrics), :mod:`~sms_mj.sweep`, :mod:`~sms_mj.studies`,
+:mod:`~sms_mj.cli`.
+"""
+from __future__ import annotations
+
+import importlib
+
 __version__ = "0.1.0"
 
 G = 9.80665  # standard gravity, m/s² (used only to convert g-labelled input and output)
+
+_API = {
+    "load_model": "sms_mj.models",
+    "simulate": "sms_mj.api",
+    "half_sine": "sms_mj.api",
+    "composite_pulse": "sms_mj.api",
+    "read_record": "sms_mj.api",
+    "metrics": "sms_mj.api",
+    "Metrics": "sms_mj.api",
+    "run_sweep": "sms_mj.api",
+    "cross_check": "sms_mj.api",
+    "sea_state": "sms_mj.waves.seastate",
+    "DeckExcitation": "sms_mj.engine.deck",
+    "HalfSine": "sms_mj.engine.deck",
+    "Exposure": "sms_mj.injury.iso2631_5",
+    "SeatRecord": "sms_mj.injury.records",
+    "Result": "sms_mj.engine.simulate",
+    "Summary": "sms_mj.engine.simulate",
+    "SeatModel": "sms_mj.models.base",
+    "InputError": "sms_mj.errors",
+    "InstabilityError": "sms_mj.errors",
+}
+
+__all__ = ["G", "__version__", *_API]
+
+
+def __getattr__(name):
+    if name in _API:
+        value = getattr(importlib.import_module(_API[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'sms_mj' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_API))

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
+from sms_mj.errors import InputError
 
 
 def read_time_table(path, *, accept, accepted_text, units="si"):
@@ -20,7 +20,7 @@ def read_time_table(path, *, accept, accepted_text, units="si"):
     """
     path = Path(path)
     if units not in ("si", "g"):
-        raise InputError(f"--units {units!r}: accepted 'si' or 'g'")
+        raise InputError(f"units {units!r}: accepted 'si' or 'g'")
     if not path.is_file():
         raise InputError(f"record {path}: no such file")
     if path.suffix.lower() in (".parquet", ".pq"):

@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import G
-from .deck import CHANNELS, DeckExcitation
-from .csvio import read_time_table
+from sms_mj import G
+from sms_mj.engine.deck import CHANNELS, DeckExcitation
+from sms_mj.csvio import read_time_table
 
 
 def read_record(path, *, units="si"):

@@ -26,7 +26,7 @@ def _blueprint(res):
 
 
 def write_recording(res, path, *, tendon_points=None):
-    """Write ``res`` (a :class:`sms_mj.simulate.Result`) to ``path`` (.rrd), atomically.
+    """Write ``res`` (a :class:`sms_mj.engine.simulate.Result`) to ``path`` (.rrd), atomically.
 
     tendon_points: optional (n, n_elements, 2, 3) end points of each element (m).
     """
@@ -69,3 +69,20 @@ def write_recording(res, path, *, tendon_points=None):
     rec.disconnect()
     os.replace(tmp, path)
     return path
+
+
+def tendon_points(model, res):
+    """End points of every element over time, shape (n, n_elements, 2, 3), m."""
+    import mujoco
+
+    m = model.compile()
+    d = mujoco.MjData(m)
+    out = np.zeros((res.t.size, len(model.elements), 2, 3))
+    ids = [(m.site(e.site_a).id, m.site(e.site_b).id) for e in model.elements]
+    for k in range(res.t.size):
+        d.qpos[:] = res.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        for i, (sa, sb) in enumerate(ids):
+            out[k, i, 0] = d.site_xpos[sa]
+            out[k, i, 1] = d.site_xpos[sb]
+    return out

@@ -4,13 +4,12 @@ Convention for every law: ``F`` is the force the element exerts along its own le
 positive when it pushes the two end points apart, and F = −dU/dL where a potential U exists.
 A tendon force F maps to joint space as qfrc += J_tendonᵀ F.
 """
-from . import bottoming_spring, damper, gas_spring, legacy_bottoming, linear_spring
-from .bottoming_spring import (bottoming_spring_energy, bottoming_spring_force,
-                               bottoming_spring_stiffness, bottoming_zone)
-from .damper import damper_force
-from .gas_spring import gas_spring_energy, gas_spring_force, gas_spring_stiffness, gas_zone
-from .legacy_bottoming import legacy_bottoming_energy, legacy_bottoming_force, legacy_zone
-from .linear_spring import linear_spring_energy, linear_spring_force
+from sms_mj.elements import bottoming_spring, damper, gas_spring, legacy_bottoming, linear_spring
+from sms_mj.elements.bottoming_spring import (bottoming_spring_energy, bottoming_spring_force, bottoming_spring_stiffness, bottoming_zone)
+from sms_mj.elements.damper import damper_force
+from sms_mj.elements.gas_spring import gas_spring_energy, gas_spring_force, gas_spring_stiffness, gas_zone
+from sms_mj.elements.legacy_bottoming import legacy_bottoming_energy, legacy_bottoming_force, legacy_zone
+from sms_mj.elements.linear_spring import linear_spring_energy, linear_spring_force
 
 LAWS = {
     "linear_spring": linear_spring,

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from sms_mj.errors import InputError
+
 
 @njit(cache=True, inline="always")
 def smoothstep(x):
@@ -74,10 +76,10 @@ def _make_loop(kernel, nargs):
 def require(cond, name, value, accepted):
     """Raise ``ValueError`` naming the parameter, its value and the accepted range."""
     if not cond:
-        raise ValueError(f"{name}={value!r} is out of range: accepted {accepted}")
+        raise InputError(f"{name}={value!r} is out of range: accepted {accepted}")
 
 
 def require_finite(**kw):
     for name, value in kw.items():
         if not np.isfinite(value):
-            raise ValueError(f"{name}={value!r} must be a finite number")
+            raise InputError(f"{name}={value!r} must be a finite number")

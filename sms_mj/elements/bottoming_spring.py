@@ -29,7 +29,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ._common import require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise
+from sms_mj.elements._common import (require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise)
 
 LAW_ID = 2
 PARAMS = ("k0", "L0", "L_min", "L_max", "delta_min", "delta_max", "k_min", "k_max")

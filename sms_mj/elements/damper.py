@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ._common import require, require_finite, vectorise
+from sms_mj.elements._common import require, require_finite, vectorise
 
 LAW_ID = 4
 PARAMS = ("c",)

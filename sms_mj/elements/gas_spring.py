@@ -45,7 +45,8 @@ import math
 
 from numba import njit
 
-from ._common import require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise
+from sms_mj.elements._common import (require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2, vectorise)
+from sms_mj.errors import InputError
 
 LAW_ID = 5
 PARAMS = ("p0", "A0", "stroke", "L_pr", "L_br", "gamma", "delta", "k_stop", "delta_stop",
@@ -240,7 +241,7 @@ def _full(params):
         p["delta_stop"] = p.get("delta")
     unknown = set(p) - set(PARAMS)
     if unknown:
-        raise ValueError(f"unknown gas-spring parameter(s) {sorted(unknown)}: accepted {PARAMS}")
+        raise InputError(f"unknown gas-spring parameter(s) {sorted(unknown)}: accepted {PARAMS}")
     return p
 
 

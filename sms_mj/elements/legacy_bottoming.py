@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ._common import require, require_finite, vectorise
+from sms_mj.elements._common import require, require_finite, vectorise
 
 LAW_ID = 3
 PARAMS = ("k0", "L0", "L_min", "L_max", "factor")

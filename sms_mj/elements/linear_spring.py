@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from ._common import require, require_finite, vectorise
+from sms_mj.elements._common import require, require_finite, vectorise
 
 LAW_ID = 1
 PARAMS = ("k", "L0")

@@ -27,8 +27,8 @@ import math
 
 import numpy as np
 
-from .. import G
-from .sdof import sdof_response
+from sms_mj import G
+from sms_mj.injury.sdof import sdof_response
 
 DRI_FN_HZ = 8.4
 DRI_ZETA = 0.224

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import InputError
-from .weighting import weight
+from sms_mj.errors import InputError
+from sms_mj.injury.weighting import weight
 
 HEALTH_AXES = {"ax": ("Wd", 1.4), "ay": ("Wd", 1.4), "az": ("Wk", 1.0)}
 TAU_S = 1.0
@@ -89,7 +89,7 @@ def health_metrics(record, *, hours_per_day):
     ``eu_limit_exceeded`` and the per-basis flags in ``eu``.
     """
     if not 0 < hours_per_day <= 24:
-        raise InputError(f"--hours-per-day {hours_per_day!r}: accepted 0 < h ≤ 24")
+        raise InputError(f"hours_per_day {hours_per_day!r}: accepted 0 < h ≤ 24")
     out, k_aw, k_vdv = {}, [], []
     t_meas = record.duration
     for axis, (w, k) in HEALTH_AXES.items():

@@ -64,8 +64,8 @@ import numpy as np
 from numba import njit
 from scipy import signal
 
-from ..errors import InputError
-from .records import resample
+from sms_mj.errors import InputError
+from sms_mj.injury.records import resample
 
 FS_RNN = 160.0
 M_K = {"ax": 0.015, "ay": 0.035, "az": 0.032}  # MPa per m/s² (eq. 3.13)
@@ -113,15 +113,15 @@ class Exposure:
 
     def __post_init__(self):
         if self.sex not in ("male", "female"):
-            raise InputError(f"--sex {self.sex!r}: accepted male or female")
+            raise InputError(f"sex {self.sex!r}: accepted male or female")
         if not 0 < self.age < 120:
-            raise InputError(f"--age {self.age!r}: accepted 0 < age < 120 years")
+            raise InputError(f"age {self.age!r}: accepted 0 < age < 120 years")
         if not 0 < self.hours_per_day <= 24:
-            raise InputError(f"--hours-per-day {self.hours_per_day!r}: accepted 0 < h ≤ 24")
+            raise InputError(f"hours_per_day {self.hours_per_day!r}: accepted 0 < h ≤ 24")
         if not 1 <= self.days_per_year <= 366:
-            raise InputError(f"--days-per-year {self.days_per_year!r}: accepted 1 to 366")
+            raise InputError(f"days_per_year {self.days_per_year!r}: accepted 1 to 366")
         if int(self.years) != self.years or not 1 <= self.years <= 100:
-            raise InputError(f"--years {self.years!r}: accepted a whole number 1 to 100")
+            raise InputError(f"years {self.years!r}: accepted a whole number 1 to 100")
 
 
 # --- 2004: lumbar response ---------------------------------------------------------
@@ -229,7 +229,7 @@ def risk_factor(s_ed, exposure, *, g_age=G_AGE_ISO_2004, c=C_STATIC, first_year=
     if np.any(margin <= 0):
         bad = exposure.age + i[np.argmax(margin <= 0)]
         limit = (S_U0 - c) / g_age
-        raise InputError(f"--age {exposure.age:g} with --years {exposure.years}: at age {bad:g} the {label} "
+        raise InputError(f"age {exposure.age:g} with years {exposure.years}: at age {bad:g} the {label} "
                          f"strength S_u = 6.75 − {g_age:g}·age no longer exceeds the static stress {c:.3g} MPa; "
                          f"age + years must stay below {limit:.1f}")
     return float(np.sum((s_ed * exposure.days_per_year ** (1 / 6) / margin) ** 6) ** (1 / 6))

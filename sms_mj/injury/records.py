@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 from scipy import signal
 
-from .. import G
-from ..csvio import read_time_table
-from ..errors import InputError
+from sms_mj import G
+from sms_mj.csvio import read_time_table
+from sms_mj.errors import InputError
 
 AXES = ("ax", "ay", "az")
 
@@ -138,7 +138,7 @@ def resample(x, fs_in, fs_out, *, cutoff_hz=None, order=4):
     0.4·fs_out) is followed by cubic interpolation.
     """
     if fs_in <= 0 or fs_out <= 0:
-        raise ValueError(f"sampling rates must be positive (got {fs_in}, {fs_out})")
+        raise InputError(f"sampling rates must be positive (got {fs_in}, {fs_out})")
     ratio = Fraction(fs_out / fs_in).limit_denominator(1000)
     if abs(float(ratio) - fs_out / fs_in) < 1e-9 * fs_out / fs_in:
         if ratio == 1:

@@ -1,12 +1,12 @@
 """All injury and exposure metrics of one seat record, as the ``sms-mj metrics`` JSON."""
 from __future__ import annotations
 
-from .. import G
-from ..errors import InputError
-from . import dri as dri_mod
-from .iso2631_1 import health_metrics
-from .iso2631_5 import Exposure, iso2631_5_2004, iso2631_5_2018
-from .shock import find_impacts, peak_and_time, transmissibility_factor
+from sms_mj import G
+from sms_mj.errors import InputError
+from sms_mj.injury import dri as dri_mod
+from sms_mj.injury.iso2631_1 import health_metrics
+from sms_mj.injury.iso2631_5 import Exposure, iso2631_5_2004, iso2631_5_2018
+from sms_mj.injury.shock import find_impacts, peak_and_time, transmissibility_factor
 
 
 def seat_metrics(record, exposure=None, *, iso2631_5="2004", windows=None, deck_peak=None, deck_impact_peaks=None):
@@ -22,7 +22,7 @@ def seat_metrics(record, exposure=None, *, iso2631_5="2004", windows=None, deck_
     """
     exposure = exposure or Exposure()
     if iso2631_5 not in ("2004", "2018"):
-        raise InputError(f"--iso2631-5 {iso2631_5!r}: accepted 2004 or 2018")
+        raise InputError(f"iso2631_5 {iso2631_5!r}: accepted 2004 or 2018")
     if "az" not in record.channels:
         raise InputError(f"{record.label}: the vertical channel az is required (DRI, ISO 2631-5)")
     az = record.channels["az"]

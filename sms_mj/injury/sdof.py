@@ -21,6 +21,8 @@ import math
 import numpy as np
 from numba import njit
 
+from sms_mj.errors import InputError
+
 
 @njit(cache=True)
 def _advance(x0, v0, u0, s, w, z, tau):
@@ -111,9 +113,9 @@ def sdof_response(a, dt, *, f_hz, zeta, f_neg_hz=None, zeta_neg=None):
     """
     a = np.ascontiguousarray(a, dtype=float)
     if f_hz <= 0 or (f_neg_hz is not None and f_neg_hz <= 0):
-        raise ValueError(f"natural frequency must be > 0 Hz (got {f_hz}, {f_neg_hz})")
+        raise InputError(f"natural frequency must be > 0 Hz (got {f_hz}, {f_neg_hz})")
     if zeta < 0 or (zeta_neg is not None and zeta_neg < 0):
-        raise ValueError(f"damping ratio must be ≥ 0 (got {zeta}, {zeta_neg})")
+        raise InputError(f"damping ratio must be ≥ 0 (got {zeta}, {zeta_neg})")
     wp = 2 * math.pi * f_hz
     wn = 2 * math.pi * (f_neg_hz if f_neg_hz is not None else f_hz)
     zn = zeta_neg if zeta_neg is not None else zeta

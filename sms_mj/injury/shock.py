@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import signal
 
-from .. import G
-from ..errors import InputError
+from sms_mj import G
+from sms_mj.errors import InputError
 
 MIN_SEPARATION_S = 0.5  # impacts of a planing craft come about once per second or slower
 
@@ -33,7 +33,7 @@ def find_impacts(az, fs, *, threshold=None, min_separation_s=MIN_SEPARATION_S):
     return list(zip(bounds[:-1], bounds[1:]))
 
 
-def windows_from_times(t, spans, label="--impacts"):
+def windows_from_times(t, spans, label="impacts"):
     """Index windows for (t0, t1) spans in s.  t: (n,) s.  Refuses empty or outside spans."""
     out = []
     for t0, t1 in spans:

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import signal
 
-from ..errors import InputError
+from sms_mj.errors import InputError
 
 
 @dataclass(frozen=True)

@@ -2,12 +2,12 @@
 
 A :class:`SeatModel` is the description only (bodies, joints, tendons carrying element laws,
 the seat measurement site, static loads).  :meth:`SeatModel.compile` turns it into an
-``MjModel`` for one deck excitation; the physics accessors live in :mod:`sms_mj.physics`
-and the scenario (what drives it, for how long) in :mod:`sms_mj.simulate`.
+``MjModel`` for one deck excitation; the physics accessors live in :mod:`sms_mj.engine.physics`
+and the scenario (what drives it, for how long) in :mod:`sms_mj.engine.simulate`.
 
 Frame: world = deck frame; x forward, z up, the plane of motion is x–z, hinges turn about y.
 MuJoCo's gravity is off; gravity and the deck's inertial loads come from the native passive
-callback (:mod:`sms_mj.native`).
+callback (:mod:`sms_mj.engine.native`).
 """
 from __future__ import annotations
 
@@ -16,9 +16,10 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from .. import deck as _deck
-from ..elements import LAWS
-from ..native import NUSER_TENDON
+from sms_mj.engine import deck as _deck
+from sms_mj.elements import LAWS
+from sms_mj.engine.native import NUSER_TENDON
+from sms_mj.errors import InputError
 
 HINGE = mujoco.mjtJoint.mjJNT_HINGE
 SLIDE = mujoco.mjtJoint.mjJNT_SLIDE
@@ -48,10 +49,10 @@ class Element:
             return mod.params_tuple(**self.params)
         missing = [p for p in mod.PARAMS if p not in self.params]
         if missing:
-            raise ValueError(f"element {self.name!r} ({self.law}) misses parameter(s) {missing}")
+            raise InputError(f"element {self.name!r} ({self.law}) misses parameter(s) {missing}")
         extra = sorted(set(self.params) - set(mod.PARAMS))
         if extra:
-            raise ValueError(f"element {self.name!r} ({self.law}) has unknown parameter(s) {extra}")
+            raise InputError(f"element {self.name!r} ({self.law}) has unknown parameter(s) {extra}")
         return tuple(float(self.params[p]) for p in mod.PARAMS)
 
     def validate(self):
@@ -114,6 +115,16 @@ class SeatModel:
     equality_solimp: tuple = (0.9999, 0.9999, 0.001, 0.5, 2.0)
     gravity: float = _deck.G
     main_spring: str | None = None  # the element whose extreme lengths the summary reports
+    # scenario defaults of the model (dm_control style: on the model, not in the callers)
+    default_duration: float | None = None  # s; None: the deck input's end + TAIL_S
+    default_pulse: tuple | None = None  # (peak g, duration ms) of a heave half-sine when no input is given
+    structure: object = None  # the structure file's description (fem_reference), for seats
+
+    TAIL_S = 2.0  # s simulated after the deck input ends, by default
+
+    def run_duration(self, deck) -> float:
+        """Default simulated time for ``deck``, s: the model's own, or the input's end + 2 s."""
+        return self.default_duration if self.default_duration is not None else deck.duration + self.TAIL_S
 
     def __post_init__(self):
         for el in self.elements:
@@ -174,11 +185,11 @@ class SeatModel:
 def merge_params(model_name, defaults, overrides, positive=()):
     """Defaults updated by the non-None overrides; unknown names and non-positive values of
     the ``positive`` parameters raise ValueError naming the parameter."""
-    from ..elements._common import require, require_finite
+    from sms_mj.elements._common import require, require_finite
 
     unknown = set(overrides) - set(defaults)
     if unknown:
-        raise ValueError(f"unknown {model_name} parameter(s) {sorted(unknown)}: accepted {sorted(defaults)}")
+        raise InputError(f"unknown {model_name} parameter(s) {sorted(unknown)}: accepted {sorted(defaults)}")
     p = dict(defaults)
     p.update({k: v for k, v in overrides.items() if v is not None})
     for name in positive:

@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import math
 
-from .. import G
-from ..elements._common import require
-from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
+from sms_mj import G
+from sms_mj.elements._common import require
+from sms_mj.models.base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(m1=500.0, m2=40.0, m3=100.0, f_suspension_hz=2.0, zeta=0.5, f_occupant_hz=8.4,
                 h1=0.4, h2=0.3, stroke=0.0, k_bottom=0.0, delta=0.2)
@@ -63,4 +63,4 @@ def build_drop(**overrides):
         elements.append(Element("damper", "damper", dict(c=c1), "base_site", "seat_site"))
     p.update(k1=k1, c1=c1, k2=k2)
     return SeatModel("drop", p, _build, elements, "occupant_site",
-                     description="three-mass drop-weight model (thesis appendix F.1)")
+                     description="three-mass drop-weight model (thesis appendix F.1)", default_pulse=(4.0, 200.0))

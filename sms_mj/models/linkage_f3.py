@@ -16,8 +16,8 @@ import math
 
 import mujoco
 
-from ..elements._common import require
-from .base import HINGE, CAPSULE, SPHERE, Element, SeatModel, inertial, merge_params, visual_geom
+from sms_mj.elements._common import require
+from sms_mj.models.base import HINGE, CAPSULE, SPHERE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(L_AB=100.0, L_BC=200.0, k=1500.0, L0=275.0, L_min=1.0, L_max=281.0, factor=2.0,
                 c=100.0, m_B=18.0, m_C=18.0, P=-5000.0, theta_ref_deg=50.0, bottoming="legacy",
@@ -69,4 +69,5 @@ def build_linkage_f3(**overrides):
         elements.append(Element("damper", "damper", dict(c=p["c"]), "A", "C"))
     return SeatModel("linkage-f3", p, _build, elements, "C", loads={"BC": (0.0, 0.0, p["P"])},
                      angle_joint="theta", angle_offset=math.radians(p["theta_ref_deg"]),
-                     description="simplified parallelogram of thesis appendix F.3 (values of F.4)")
+                     description="simplified parallelogram of thesis appendix F.3 (values of F.4)",
+                     default_duration=5.0)

@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import math
 
-from .. import G
-from ..elements._common import require, require_finite
-from .base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
+from sms_mj import G
+from sms_mj.elements._common import require, require_finite
+from sms_mj.models.base import SLIDE, SPHERE, CAPSULE, Element, SeatModel, inertial, merge_params, visual_geom
 
 DEFAULTS = dict(fn_hz=2.0, zeta=1.0, m_craft=10000.0, m_seat=140.0, spring_length=0.5, tuning="effective")
 
@@ -63,4 +63,4 @@ def build_sdof(**overrides):
         elements.append(Element("damper", "damper", dict(c=c), "deck_anchor", "seat_site"))
     p.update(k=k, c=c, L0=L0)
     return SeatModel("sdof", p, _build, elements, "seat_site",
-                     description="single-DOF seat on a prescribed craft (thesis 4.3.2)")
+                     description="single-DOF seat on a prescribed craft (thesis 4.3.2)", default_pulse=(4.0, 200.0))

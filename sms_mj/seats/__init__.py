@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
-from . import leaf, rail, seat_a
+from sms_mj.errors import InputError
+from sms_mj.seats import leaf, rail, seat_a
 
 DATA = Path(__file__).resolve().parent / "data"
 
@@ -33,9 +33,9 @@ def path_of(seat):
         return DATA / f"{seat}.toml"
     p = Path(seat)
     if p.suffix != ".toml" and not p.exists():
-        raise InputError(f"--seat {seat}: not a seat name ({', '.join(SEATS)}) nor a .toml file")
+        raise InputError(f"seat {seat}: not a seat name ({', '.join(SEATS)}) nor a .toml file")
     if not p.is_file():
-        raise InputError(f"--seat {seat}: no such file")
+        raise InputError(f"seat {seat}: no such file")
     return p
 
 

@@ -6,7 +6,7 @@ the seat frame at the other ("fixed parallel leaf spring"): the seat translates 
 guided double cantilever.  Seat C: the same principle with the leaves pinned to the seat
 frame ("fixed/pinned"), stroke 200 mm.
 
-Bending and axial stiffness from Classical Laminate Theory (:mod:`sms_mj.clt`, eq. 5.1–5.9):
+Bending and axial stiffness from Classical Laminate Theory (:mod:`sms_mj.seats.clt`, eq. 5.1–5.9):
 EI = D11 b, EA = A11 b with 64 plies of 0.115 mm (the reading that reproduces eq. 5.8).
 Density 1900 kg/m³ (glass/epoxy; not in the thesis, our value).
 
@@ -62,8 +62,8 @@ rebound moved 1.2 mm from n = 16 to 32 and 0.3 mm from 32 to 64; MuJoCo's up to 
 """
 from __future__ import annotations
 
-from ..clt import plate
-from ..errors import InputError
+from sms_mj.seats.clt import plate
+from sms_mj.errors import InputError
 
 LENGTH, WIDTH, SPACING = 0.6, 0.15, 0.10
 RHO = 1900.0

@@ -14,7 +14,7 @@ other value is our choice, stated here and in the seat README:
 """
 from __future__ import annotations
 
-from ..errors import InputError
+from sms_mj.errors import InputError
 
 STROKES = {"seatD": 0.254, "seatE": 0.203}
 L_PR = 0.25

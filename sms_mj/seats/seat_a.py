@@ -78,7 +78,7 @@ import math
 
 import numpy as np
 
-from ..errors import InputError
+from sms_mj.errors import InputError
 
 LA, LB, LC, LD, LE, LF, LG, LH, LI = 0.08, 0.102, 0.03, 0.38, 0.104, 0.05, 0.013, 0.06, 0.15
 L13_DEFAULT, LJ_DEFAULT = 0.252, 0.145

@@ -25,9 +25,9 @@ from __future__ import annotations
 import numpy as np
 from scipy import signal
 
-from .. import G
-from ..errors import InputError
-from .pulses import halfsine_dv
+from sms_mj import G
+from sms_mj.errors import InputError
+from sms_mj.waves.pulses import halfsine_dv
 
 MIN_SEPARATION_S = 0.5
 
@@ -35,7 +35,7 @@ MIN_SEPARATION_S = 0.5
 def moving_average(a, n):
     """Centred moving average over n samples (n odd ≥ 1), same length (edges shrink the window)."""
     if n < 1 or n % 2 == 0:
-        raise InputError(f"--moving-average {n}: accepted an odd number of samples ≥ 1")
+        raise InputError(f"moving_average {n}: accepted an odd number of samples ≥ 1")
     if n == 1:
         return np.asarray(a, dtype=float).copy()
     c = np.concatenate([[0.0], np.cumsum(a)])
@@ -43,13 +43,6 @@ def moving_average(a, n):
     i = np.arange(len(a))
     lo, hi = np.maximum(0, i - h), np.minimum(len(a), i + h + 1)
     return (c[hi] - c[lo]) / (hi - lo)
-
-
-def lowpass(a, fs, cutoff_hz, order=4):
-    """Zero-phase Butterworth low-pass (sosfiltfilt).  a: (n,) at fs Hz."""
-    if not 0 < cutoff_hz < fs / 2:
-        raise InputError(f"--lowpass-hz {cutoff_hz}: accepted 0 < f < {fs / 2:g} Hz (half the sampling rate)")
-    return signal.sosfiltfilt(signal.butter(order, cutoff_hz, fs=fs, output="sos"), a)
 
 
 def spectrum(a, fs):
@@ -116,7 +109,7 @@ def segment(t, az, *, ax=None, threshold=1.5 * G, end_level=G, min_separation_s=
             if te_m is not None:
                 te, cue = te_m, "dv-match"
         elif end != "1g":
-            raise InputError(f"--end {end!r}: accepted '1g' or 'dv-match'")
+            raise InputError(f"end {end!r}: accepted '1g' or 'dv-match'")
         T = te - ts
         dv = _integral(t, az, ts, te)
         dv_hs = halfsine_dv(peak, T)

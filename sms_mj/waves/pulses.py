@@ -20,9 +20,11 @@ import math
 
 import numpy as np
 
-from .. import G
+from sms_mj import G
+from sms_mj.errors import InputError
 
 # Table 4.5: (peak g, duration ms); Δv follows from eq. 4.5
+PULSE_CHANNELS = {"heave": "az", "surge": "ax", "pitch": "pitch_acc"}  # pulse channel → deck record column
 LIFT_S = 0.3  # default length of the lift phase, s
 
 DESIGN_PULSES = ((2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100))
@@ -39,7 +41,7 @@ def composite_pulse(t, *, peak, duration, a_lift=0.5 * G, t_lift=LIFT_S, ff_frac
     Returns (a (n,), t_ff used (s)).  Before the free fall and after the lift a = 0.
     """
     if peak <= 0 or duration <= 0:
-        raise ValueError(f"peak {peak} and duration {duration} must be > 0")
+        raise InputError(f"peak {peak} and duration {duration} must be > 0")
     if t_ff is None:
         t_ff = (halfsine_dv(peak, duration) + 0.5 * a_lift * t_lift) / (G * ff_fraction)
     t = np.asarray(t, dtype=float)

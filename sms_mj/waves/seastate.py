@@ -29,9 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import G
-from ..errors import InputError
-from .pulses import LIFT_S, composite_pulse
+from sms_mj import G
+from sms_mj.errors import InputError
+from sms_mj.waves.pulses import LIFT_S, composite_pulse
 
 FT, KN, LB = 0.3048, 0.514444, 0.45359237
 W_SEA = 64.0  # lb/ft³

@@ -5,9 +5,7 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from sms_mj.elements import (bottoming_spring, bottoming_spring_energy, bottoming_spring_force,
-                             damper_force, gas_spring, gas_spring_energy, gas_spring_force,
-                             legacy_bottoming_force, linear_spring_energy, linear_spring_force)
+from sms_mj.elements import (bottoming_spring, bottoming_spring_energy, bottoming_spring_force, damper_force, gas_spring, gas_spring_energy, gas_spring_force, legacy_bottoming_force, linear_spring_energy, linear_spring_force)
 
 
 def fd(f, x, h):

@@ -73,5 +73,5 @@ def test_short_record_refused():
     rec = sine_record(T=0.5)
     with pytest.raises(InputError, match="MTVV need at least"):
         iso2631_1.health_metrics(rec, hours_per_day=1.0)
-    with pytest.raises(InputError, match="--hours-per-day"):
+    with pytest.raises(InputError, match="hours_per_day"):
         iso2631_1.health_metrics(sine_record(T=2), hours_per_day=25)

@@ -128,11 +128,11 @@ def test_iso_2004_bands_match_table_5_8():
 
 
 def test_exposure_input_errors():
-    with pytest.raises(InputError, match="--sex"):
+    with pytest.raises(InputError, match="sex"):
         iso.Exposure(sex="x")
     with pytest.raises(InputError, match="age 9[0-9].*no longer exceeds"):
         iso.risk_factor(0.5, iso.Exposure(age=90, years=10))
-    with pytest.raises(InputError, match="--years"):
+    with pytest.raises(InputError, match="years"):
         iso.Exposure(years=1.5)
 
 

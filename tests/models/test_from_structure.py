@@ -15,7 +15,7 @@ from sms_mj.cli import main
 from sms_mj.errors import InputError
 from sms_mj.models import build
 from sms_mj.models.from_structure import seat_from_structure
-from sms_mj.simulate import simulate, static_equilibrium
+from sms_mj.engine.simulate import simulate, static_equilibrium
 
 EX = Path(fem_reference.__file__).parent / "examples"
 

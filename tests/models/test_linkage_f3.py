@@ -7,10 +7,12 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
-from sms_mj import G, timestep
+from sms_mj import G
+
+from sms_mj.engine import timestep
 from sms_mj.models import build
-from sms_mj.physics import SeatPhysics
-from sms_mj.simulate import simulate, static_equilibrium
+from sms_mj.engine.physics import SeatPhysics
+from sms_mj.engine.simulate import simulate, static_equilibrium
 
 
 def f31(p):

@@ -4,7 +4,7 @@ from pathlib import Path
 import mujoco
 import pytest
 
-from sms_mj.export import folder, model_xml, scene_xml
+from sms_mj.seats.export import folder, model_xml, scene_xml
 from sms_mj.models import MODELS
 
 ROOT = Path(__file__).resolve().parents[2] / "mjcf_models"
@@ -13,7 +13,13 @@ ROOT = Path(__file__).resolve().parents[2] / "mjcf_models"
 @pytest.mark.parametrize("name", sorted(MODELS))
 def test_committed_xml_matches_builder(name):
     d = ROOT / folder(name)
-    assert (d / f"{folder(name)}.xml").read_text() == model_xml(name), "run python -m sms_mj.export"
+    assert (d / f"{folder(name)}.xml").read_text() == model_xml(name), "run python -m sms_mj.seats.export"
     assert (d / "scene.xml").read_text() == scene_xml(name)
     assert (d / "README.md").exists()
     mujoco.MjModel.from_xml_path(str(d / "scene.xml"))
+
+
+def test_committed_index_matches_exporter():
+    from sms_mj.seats.export import index
+
+    assert (ROOT / "README.md").read_text() == index(), "run python -m sms_mj.seats.export"

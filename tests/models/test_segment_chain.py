@@ -15,7 +15,7 @@ from fem_reference.static import model_with_loads, solve
 
 from sms_mj.models.from_structure import seat_from_structure
 from sms_mj.seats import leaf
-from sms_mj.simulate import static_equilibrium
+from sms_mj.engine.simulate import static_equilibrium
 
 G_SMALL = 0.981  # m/s²: about 7 mm of deflection on 0.6 m leaves, linear to ~1e-4
 
@@ -98,7 +98,7 @@ def test_rest_state_is_solved_at_the_runs_step():
     # with its square: a rest state solved at another step would kick the welded leaf tip
     # (23 g of horizontal seat acceleration at n = 16 before this was fixed).  At rest with
     # no deck motion the seat must stay at rest.
-    from sms_mj.simulate import simulate
+    from sms_mj.engine.simulate import simulate
 
     model = seat_from_structure(structure.parse(leaf.document("seatB", n=16), "seat B"), seat_node="S")
     res = simulate(model, None, duration=0.02, record_bodies=False)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from sms_mj import seats
-from sms_mj.analysis import linearised_modes
+from sms_mj.engine.modes import linearised_modes
 from sms_mj.errors import InputError
 from sms_mj.models.from_structure import seat_from_structure
 from sms_mj.seats import export, leaf, rail, seat_a
@@ -215,7 +215,7 @@ def test_seat_b_fft_frequency_matches_the_fem():
     from fem_reference import assembly, modal
     from fem_reference.static import model_with_loads
 
-    from sms_mj.analysis import fft_frequencies
+    from sms_mj.engine.modes import fft_frequencies
 
     st = seats.load("seatB")
     fm = assembly.Model(st)

@@ -8,6 +8,7 @@ import pytest
 from sms_mj import G
 from sms_mj.errors import InputError
 from sms_mj.waves import impacts as wi
+from sms_mj.waves.filters import lowpass
 from sms_mj.waves.pulses import DESIGN_PULSES, composite_pulse, halfsine_dv
 
 TABLE_4_5_DV = (1.249, 3.747, 3.747, 7.494, 7.807, 7.494, 6.558, 4.996)
@@ -75,12 +76,12 @@ def test_conditioning():
     fs = 1000.0
     t = np.arange(0, 2, 1 / fs)
     x = np.sin(2 * np.pi * 2 * t) + 0.5 * np.sin(2 * np.pi * 150 * t)
-    y = wi.lowpass(x, fs, 20.0)
+    y = lowpass(x, fs=fs, cutoff_hz=20.0)
     assert np.max(np.abs(y[200:-200] - np.sin(2 * np.pi * 2 * t[200:-200]))) < 1e-3
     assert wi.moving_average(np.array([0.0, 3.0, 0.0, 3.0, 0.0]), 3)[1:4] == pytest.approx([1, 2, 1])
     f, A = wi.spectrum(x, fs)
     assert f[np.argmax(A)] == pytest.approx(2.0, abs=0.5)
-    with pytest.raises(InputError, match="--lowpass-hz 600"):
-        wi.lowpass(x, fs, 600)
-    with pytest.raises(InputError, match="--moving-average 4"):
+    with pytest.raises(InputError, match="lowpass_hz 600"):
+        lowpass(x, fs=fs, cutoff_hz=600)
+    with pytest.raises(InputError, match="moving_average 4"):
         wi.moving_average(x, 4)

@@ -1,0 +1,227 @@
+"""The public Python API (re-exported by :mod:`sms_mj`): load a model, drive it, measure it.
+
+The command line (:mod:`sms_mj.cli`) is a thin layer over these functions: what a command
+prints with ``--json`` is the ``to_dict()`` of the object returned here.  Units: SI inside;
+arguments whose names end in ``_g`` are in g and ``_ms`` in milliseconds, at the edge only.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sms_mj import G
+from sms_mj.engine.deck import DeckExcitation, HalfSine
+from sms_mj.errors import InputError
+from sms_mj.models import load_model
+from sms_mj.waves.pulses import PULSE_CHANNELS
+
+
+def _check_positive(name, value, unit):
+    if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
+        raise InputError(f"{name} {value!r} is out of range: accepted a finite number > 0 {unit}".rstrip())
+    return float(value)
+
+
+def half_sine(*, peak_g: float, duration_ms: float, channel: str = "heave", start_s: float = 0.0) -> DeckExcitation:
+    """A deck excitation with one half-sine pulse (thesis eq. 4.4).
+
+    Parameters
+    ----------
+    peak_g
+        Peak deck acceleration, g (for ``channel="pitch"``: rad/s², not scaled).
+    duration_ms
+        Pulse duration, ms.
+    channel
+        ``"heave"`` (vertical, default), ``"surge"`` (forward) or ``"pitch"``.
+    start_s
+        Start of the pulse, s.
+    """
+    if channel not in PULSE_CHANNELS:
+        raise InputError(f"channel {channel!r}: accepted {', '.join(PULSE_CHANNELS)}")
+    peak = _check_positive("peak_g", peak_g, "g")
+    dur = _check_positive("duration_ms", duration_ms, "ms") / 1000.0
+    ch = PULSE_CHANNELS[channel]
+    return DeckExcitation(**{ch: HalfSine(peak * (G if ch != "pitch_acc" else 1.0), dur, float(start_s))})
+
+
+def composite_pulse(*, peak_g: float, duration_ms: float, lift_g: float = 0.5, lift_s: float | None = None,
+                    fs: float = 1000.0) -> DeckExcitation:
+    """A heave record of one wave impact as a composite pulse (:mod:`sms_mj.waves.pulses`):
+    the free fall that balances the velocity changes, the half-sine of ``peak_g`` over
+    ``duration_ms``, and a lift phase of ``lift_g`` (g) decaying over ``lift_s`` (s; default
+    the module's ``LIFT_S``), sampled at ``fs`` Hz from the start of the free fall."""
+    from sms_mj.waves import pulses
+
+    peak = _check_positive("peak_g", peak_g, "g") * G
+    dur = _check_positive("duration_ms", duration_ms, "ms") / 1000.0
+    t_lift = pulses.LIFT_S if lift_s is None else _check_positive("lift_s", lift_s, "s")
+    if not (math.isfinite(lift_g) and lift_g >= 0):
+        raise InputError(f"lift_g {lift_g!r} is out of range: accepted a finite number ≥ 0 g")
+    fs = _check_positive("fs", fs, "Hz")
+    _, t_ff = pulses.composite_pulse(np.zeros(1), peak=peak, duration=dur, a_lift=lift_g * G, t_lift=t_lift)
+    t = np.arange(0.0, t_ff + dur + t_lift + 1.0 / fs, 1.0 / fs)
+    a, _ = pulses.composite_pulse(t, peak=peak, duration=dur, a_lift=lift_g * G, t_lift=t_lift, start=t_ff)
+    return DeckExcitation(az=a, t=t, label=f"composite {peak_g:g} g / {duration_ms:g} ms")
+
+
+def read_record(path: str | Path, *, units: str = "si") -> DeckExcitation:
+    """A deck record (CSV or Parquet: ``t`` s and any of ``ax``, ``az`` m/s² or g with
+    ``units="g"``, ``pitch_acc`` rad/s²) as a :class:`DeckExcitation`."""
+    from sms_mj import io
+
+    if units not in ("si", "g"):
+        raise InputError(f"units {units!r}: accepted si or g")
+    return io.read_record(path, units=units)
+
+
+def simulate(model, deck: DeckExcitation | None = None, *, duration: float | None = None, dt: float | None = None,
+             integrator: str = "RK4", lowpass_hz: float | None = None, record_bodies: bool = True):
+    """Run ``model`` (from :func:`load_model`) on ``deck`` from its unloaded rest state.
+
+    Parameters
+    ----------
+    model
+        A :class:`~sms_mj.models.base.SeatModel`.
+    deck
+        The deck input (:func:`half_sine`, :func:`composite_pulse`, :func:`read_record`);
+        None: the model's default pulse (sdof, drop: 4 g / 200 ms), else no input.
+    duration
+        Simulated time, s (default: the model's, else the input's end + 2 s).
+    dt
+        Step, s (default: from the stiffest element, :mod:`sms_mj.engine.timestep`); a step
+        that cannot be stable is refused with the step that would work.
+    integrator
+        ``"RK4"`` (default), ``"euler"``, ``"implicitfast"``, ``"implicit"``.
+    lowpass_hz
+        Zero-phase 4th-order Butterworth low-pass of the reported accelerations, Hz.
+
+    Returns
+    -------
+    Result
+        Time histories (``t`` (n,) s, ``seat_acc`` (n, 3) m/s² in deck axes, ``lengths``,
+        ``rates``, ``forces`` (n, n_elements)), and ``summary`` (:class:`Summary`).
+    """
+    from sms_mj.engine.simulate import simulate as _simulate
+
+    if deck is None and model.default_pulse is not None:
+        deck = half_sine(peak_g=model.default_pulse[0], duration_ms=model.default_pulse[1])
+    if lowpass_hz is not None:
+        _check_positive("lowpass_hz", lowpass_hz, "Hz")
+    return _simulate(model, deck, duration=duration, dt=dt, integrator=integrator, lowpass_hz=lowpass_hz,
+                     record_bodies=record_bodies)
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """Injury and exposure metrics of one seat record: what ``sms-mj metrics --json`` prints
+    (``to_dict()``).  Keys and their sources: ``docs/formats.md`` and the README's table.
+    ``lumbar``: (t (m,) s, {alx, aly, alz: (m,) m/s²}) the ISO 2631-5 lumbar responses."""
+
+    peak_g: float
+    time_of_peak_s: float
+    transmissibility: float | None
+    impacts: list
+    dri: dict
+    cdrr: dict
+    irc: dict
+    iso2631_1: dict
+    iso2631_5: dict
+    exposure: dict
+    record: dict
+    lumbar: tuple = field(default=None, repr=False, compare=False)
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__ if k != "lumbar"}
+
+
+def metrics(record_or_result, *, exposure=None, iso2631_5: str = "2004", deck=None, impacts=None,
+            windows=None) -> Metrics:
+    """Injury and exposure metrics (DRI, CDRR, IRC, ISO 2631-1, ISO 2631-5) of a seat record.
+
+    Parameters
+    ----------
+    record_or_result
+        A :class:`~sms_mj.engine.simulate.Result` (its seat acceleration, x and z; the
+        transmissibility factors use its own deck input), a
+        :class:`~sms_mj.injury.records.SeatRecord`, or the path of a seat record file.
+    exposure
+        :class:`Exposure` (default: the chapter-5 case study's).
+    iso2631_5
+        ``"2004"`` (with the modified method) or ``"2018"``.
+    deck
+        For a record: the deck's :class:`SeatRecord` (or path) for transmissibility factors.
+    impacts
+        Impact windows [(t0, t1) s]; default: found from ``az``
+        (:func:`sms_mj.injury.shock.find_impacts`).
+    windows
+        The same as sample index pairs [(i0, i1)] of the record (instead of ``impacts``).
+    """
+    from sms_mj.engine.simulate import Result
+    from sms_mj.injury import Exposure as _Exposure
+    from sms_mj.injury.records import SeatRecord, read_seat_record
+    from sms_mj.injury.report import seat_metrics
+    from sms_mj.injury.shock import find_impacts, windows_from_times
+
+    exposure = exposure or _Exposure()
+    deck_series = None
+    if isinstance(record_or_result, Result):
+        res = record_or_result
+        rec = SeatRecord(res.t, {"ax": res.seat_acc[:, 0], "az": res.seat_acc[:, 2]}, label="simulated seat")
+        deck_series = res.deck["az"]
+    elif isinstance(record_or_result, SeatRecord):
+        rec = record_or_result
+    else:
+        rec = read_seat_record(record_or_result)
+    if windows is None:
+        windows = (windows_from_times(rec.t, impacts, label="impacts") if impacts
+                   else find_impacts(rec.get("az"), rec.fs))
+    if deck is not None:
+        d = deck if isinstance(deck, SeatRecord) else read_seat_record(deck)
+        deck_series = np.interp(rec.t, d.t, d.get("az"))
+    deck_peak = deck_peaks = None
+    if deck_series is not None:
+        deck_peak = float(deck_series.max())
+        deck_peaks = [float(deck_series[i0:i1].max()) for i0, i1 in windows]
+    m, lumbar = seat_metrics(rec, exposure, iso2631_5=iso2631_5, windows=windows, deck_peak=deck_peak,
+                             deck_impact_peaks=deck_peaks)
+    return Metrics(**m, lumbar=lumbar)
+
+
+def run_sweep(spec_or_path, out: str | Path, *, workers: int | None = None, scheduler: str | None = None,
+              progress: bool = False) -> dict:
+    """Run a Monte Carlo sweep (schema ``sms-mj-sweep/1``) into directory ``out``.
+
+    ``spec_or_path``: a sweep file, a parsed spec (:func:`sms_mj.sweep.load`) or the TOML's
+    dict.  Resumable: runs whose results exist in ``out`` are not run again.  Returns the
+    summary (what ``sms-mj sweep --json`` prints)."""
+    from sms_mj import sweep
+
+    if isinstance(spec_or_path, (str, Path)):
+        spec = sweep.load(spec_or_path)
+    elif isinstance(spec_or_path, dict) and "runs" in spec_or_path:
+        spec = spec_or_path
+    elif isinstance(spec_or_path, dict):
+        spec = sweep.parse(spec_or_path)
+    else:
+        raise InputError(f"spec_or_path: a sweep file path or dict, not {type(spec_or_path).__name__}")
+    return sweep.run_sweep(spec, Path(out), workers=workers, scheduler=scheduler, progress=progress)
+
+
+def cross_check(seats=None, *, reduced: bool = False) -> list:
+    """The MuJoCo ⇄ FEM cross-check (:mod:`sms_mj.studies.cross`) of the library seats
+    ``seats`` (default all) under the design pulses and the synthetic record; one dict per
+    case with both solvers' numbers, the differences and ``passed``."""
+    from sms_mj import seats as _seats
+    from sms_mj.studies import cross
+
+    for n in seats or []:
+        if n not in _seats.SEATS:
+            raise InputError(f"seat {n!r}: accepted {', '.join(_seats.SEATS)}")
+    return cross.run_suite(list(seats) if seats else None, reduced=reduced)
+
+
+__all__ = ["load_model", "half_sine", "composite_pulse", "read_record", "simulate", "metrics", "Metrics",
+           "run_sweep", "cross_check", "DeckExcitation", "PULSE_CHANNELS"]

@@ -1,0 +1,66 @@
+"""Command line: ``sms-mj <subcommand> [--json] [--out DIR]``, one module per command
+(``register(sub)`` adds its parser, ``run(args)`` runs it; no physics here).
+
+Exit codes: 0 success; 1 a validation case failed, or an internal error (a bug: a one-line
+report, the traceback with ``--debug``); 2 bad input or a simulation that blew up, with one
+message on stderr naming the parameter, file or line.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from sms_mj import __version__
+
+# command modules, in the order of the help text
+COMMANDS = ("simulate", "metrics", "static", "transmissibility", "impacts", "sweep", "recommend", "clt",
+            "design_pulses", "halfsine_study", "sea_state", "fem", "validate", "seats", "case_study",
+            "seat_study", "modes")
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="sms-mj", description="Shock-mitigating seat simulation on a moving deck")
+    p.add_argument("--version", action="version", version=f"sms-mj {__version__}")
+    p.add_argument("--debug", action="store_true", help="on an internal error, print the whole traceback")
+    sub = p.add_subparsers(dest="cmd", required=False)
+    for name in COMMANDS:
+        importlib.import_module(f"sms_mj.cli.{name}").register(sub)
+    return p
+
+
+def bad_input_errors():
+    """The project's own error classes: they mean bad input (or a run that blew up), exit 2."""
+    from fem_reference.errors import ConvergenceError, StructureError
+
+    from sms_mj.errors import InputError, InstabilityError
+
+    return (InputError, InstabilityError, ConvergenceError, StructureError)
+
+
+def main(argv=None):
+    from sms_mj.cli._common import flag_message
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv
+    if debug:
+        argv.remove("--debug")
+    p = parser()
+    a = p.parse_args(argv)
+    if a.cmd is None:
+        a = p.parse_args(["simulate"] + argv)
+    try:
+        rc = a.func(a)
+    except bad_input_errors() as e:
+        sys.stderr.write(f"sms-mj: error: {flag_message(e, a)}\n")
+        return 2
+    except KeyboardInterrupt:
+        sys.stderr.write("sms-mj: interrupted\n")
+        return 130
+    except Exception as e:  # a bug, not bad input
+        if debug:
+            raise
+        sys.stderr.write(f"sms-mj: internal error ({type(e).__name__}: {e}); please report it with the command "
+                         "line, and rerun with --debug for the traceback\n")
+        return 1
+    return rc or 0

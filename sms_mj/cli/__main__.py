@@ -1,0 +1,5 @@
+import sys
+
+from sms_mj.cli import main
+
+sys.exit(main())

@@ -1,0 +1,163 @@
+"""Arguments and helpers shared by the commands: model and seat options, deck input, exposure, output."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from sms_mj import G
+from sms_mj.errors import InputError
+
+
+def _common(p):
+    p.add_argument("--json", action="store_true", help="print one JSON object on stdout, nothing else")
+    p.add_argument("--out", type=Path, help="directory for output files")
+
+
+def _model_args(p):
+    p.add_argument("--model", default="sdof", help="registered model: sdof, drop, linkage-f3 (default sdof)")
+    p.add_argument("--fn-hz", type=float, help="sdof: natural frequency, Hz (default 2)")
+    p.add_argument("--zeta", type=float, help="sdof: damping ratio (default 1)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="any model parameter (SI units), repeatable")
+    p.add_argument("--seat", help="a library seat (sms-mj seats) or a seat structure TOML (with a [seat] table)")
+    p.add_argument("--setting", type=float, help="with --seat: spring setting, %% of the occupant's weight (0–200)")
+    p.add_argument("--occupant-kg", type=float, help="with --seat: occupant mass on the seat, kg (30–200)")
+
+
+def _load_seat(a):
+    """The --seat structure with --setting/--occupant-kg applied (one structure for both solvers)."""
+    from sms_mj import seats
+
+    return seats.load(a.seat, setting_pct=a.setting, occupant_kg=a.occupant_kg)
+
+
+def _build_model(a, *, extra=None):
+    from sms_mj.models import MODELS, build
+
+    if getattr(a, "seat", None) is not None:
+        from sms_mj.models import seat_model
+
+        if a.param or a.fn_hz is not None or a.zeta is not None:
+            raise InputError("--seat takes its parameters from the file; --param/--fn-hz/--zeta do not apply")
+        return seat_model(_load_seat(a))
+    if getattr(a, "setting", None) is not None or getattr(a, "occupant_kg", None) is not None:
+        raise InputError("--setting and --occupant-kg need --seat (a seat with a [seat] table)")
+
+    if a.model not in MODELS:
+        raise InputError(f"--model {a.model!r} is unknown: accepted {', '.join(sorted(MODELS))}")
+    params = {}
+    for item in a.param:
+        if "=" not in item:
+            raise InputError(f"--param {item!r}: expected NAME=VALUE")
+        k, v = item.split("=", 1)
+        try:
+            params[k.strip()] = float(v)
+        except ValueError:
+            params[k.strip()] = v.strip()
+    if a.model == "sdof":
+        params.setdefault("fn_hz", a.fn_hz)
+        params.setdefault("zeta", a.zeta)
+    elif a.fn_hz is not None or a.zeta is not None:
+        raise InputError(f"--fn-hz/--zeta apply to the sdof model only; use --param for {a.model}")
+    params.update(extra or {})
+    try:
+        return build(a.model, **params)
+    except ValueError as e:
+        raise InputError(f"model {a.model}: {e}") from None
+
+
+from sms_mj.waves.pulses import PULSE_CHANNELS  # noqa: E402,F401  (the one channel table)
+
+
+def _check_pulse(a):
+    """--peak-g and --duration-ms must be finite and positive."""
+    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
+        if not (np.isfinite(v) and v > 0):
+            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+
+
+def _deck(a, model):
+    from sms_mj.engine.deck import HalfSine, DeckExcitation, drop_test_deck
+    from sms_mj.io import read_record
+
+    if a.record is not None and a.pulse is not None:
+        raise InputError("give either --pulse or --record, not both")
+    if a.record is not None:
+        return read_record(a.record, units=a.units)
+    pulse = a.pulse
+    if pulse is None and model.default_pulse is not None:
+        pulse = "half-sine"
+    if pulse is None:
+        return DeckExcitation()
+    if pulse != "half-sine":
+        raise InputError(f"--pulse {pulse!r}: accepted half-sine")
+    _check_pulse(a)
+    hs = HalfSine(a.peak_g * G, a.duration_ms / 1000.0)
+    if a.drop:
+        return drop_test_deck(hs)
+    ch = PULSE_CHANNELS[a.channel]
+    if ch == "pitch_acc":
+        hs = HalfSine(a.peak_g, a.duration_ms / 1000.0)  # rad/s² for pitch
+    return DeckExcitation(**{ch: hs})
+
+
+def _emit(a, obj, text):
+    if a.json:
+        sys.stdout.write(json.dumps(obj, default=_default) + "\n")
+    else:
+        sys.stdout.write(text + "\n")
+
+
+def _default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(type(o))
+
+
+def _exposure_args(p):
+    g = p.add_argument_group("exposure (ISO 2631-5, EU directive); defaults: the chapter-5 case study")
+    g.add_argument("--age", type=float, default=24.0, help="age at first exposure, years (default 24)")
+    g.add_argument("--sex", choices=("male", "female"), default="male", help="default male")
+    g.add_argument("--hours-per-day", type=float, default=0.5, help="daily exposure, h (default 0.5)")
+    g.add_argument("--days-per-year", type=float, default=30.0, help="exposure days per year (default 30)")
+    g.add_argument("--years", type=float, default=2, help="years of exposure (default 2)")
+    g.add_argument("--iso2631-5", dest="iso2631_5", choices=("2004", "2018"), default="2004",
+                   help="ISO 2631-5 edition (default 2004, with the modified age/sex method)")
+
+
+def _exposure(a):
+    from sms_mj.injury import Exposure
+
+    return Exposure(age=a.age, sex=a.sex, hours_per_day=a.hours_per_day, days_per_year=a.days_per_year,
+                    years=a.years)
+
+
+# library parameter → command-line flag: the one place the CLI's spelling of a parameter lives
+FLAGS = {
+    "setting_pct": "--setting", "occupant_kg": "--occupant-kg", "peak_g": "--peak-g", "duration_ms": "--duration-ms",
+    "seat": "--seat", "iso2631_5": "--iso2631-5", "hours_per_day": "--hours-per-day", "sex": "--sex", "age": "--age",
+    "days_per_year": "--days-per-year", "years": "--years", "dt": "--dt", "units": "--units", "param": "--param",
+    "study": "--study", "moving_average": "--moving-average", "lowpass_hz": "--lowpass-hz", "end": "--end",
+    "impacts": "--impacts", "speed_kn": "--speed-kn", "hs_m": "--hs-m", "tp_s": "--tp-s", "duration_s": "--duration-s",
+    "threshold_g": "--threshold-g", "heading_deg": "--heading-deg", "p_slam": "--p-slam", "a_mean_g": "--a-mean-g",
+    "lift_g": "--lift-g", "lift_s": "--lift-s", "duration": "--duration",
+}
+_FLAG_RE = None
+
+
+def flag_message(err, args=None):
+    """The message of a library error with its parameter names spelled as the flags the user
+    typed (``age 130: …`` → ``--age 130: …``): a name is replaced where it starts the
+    message or a clause (after ``, ``, ``; ``, ``with ``) and is followed by its value."""
+    import re
+
+    global _FLAG_RE
+    if _FLAG_RE is None:
+        names = "|".join(sorted(map(re.escape, FLAGS), key=len, reverse=True))
+        _FLAG_RE = re.compile(rf"(^|, |; |with |use |and )({names})(?:=| (?=[^\s]))")
+    return _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]} ", str(err))

@@ -1,0 +1,52 @@
+"""`sms-mj impacts`: segment the wave impacts of a deck record (section 4.3.1)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from sms_mj import G
+from sms_mj.cli._common import _common, _emit
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    im = sub.add_parser("impacts", help="segment the wave impacts of a deck record (section 4.3.1)")
+    im.add_argument("--record", type=Path, required=True, help="CSV: t [s], az (and ax) in m/s² unless --units g")
+    im.add_argument("--units", choices=("si", "g"), default="si")
+    im.add_argument("--accelerometer", action="store_true", help="raw specific force (+1 g at rest): g is removed")
+    im.add_argument("--moving-average", type=int, default=1, help="moving average over N samples (odd; thesis 77)")
+    im.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass before segmenting, Hz")
+    im.add_argument("--threshold-g", type=float, default=1.5, help="smallest impact peak, g (default 1.5)")
+    im.add_argument("--end", choices=("1g", "dv-match"), default="1g",
+                    help="end of the impact: a_z back at 1 g (default) or the half-sine Δv match")
+    _common(im)
+    im.set_defaults(func=run)
+
+
+def run(a):
+    from sms_mj.injury.records import read_seat_record
+    from sms_mj.io import write_csv, write_json
+    from sms_mj.waves import impacts as wi
+    from sms_mj.waves.filters import lowpass
+
+    rec = read_seat_record(a.record, units=a.units, accelerometer=a.accelerometer)
+    if "az" not in rec.channels:
+        raise InputError(f"record {a.record}: a vertical channel az is required")
+    if a.threshold_g <= 0:
+        raise InputError(f"--threshold-g {a.threshold_g}: accepted > 0")
+    chans = {}
+    for k, v in rec.channels.items():
+        v = wi.moving_average(v, a.moving_average)
+        chans[k] = lowpass(v, fs=rec.fs, cutoff_hz=a.lowpass_hz) if a.lowpass_hz else v
+    found = wi.segment(rec.t, chans["az"], ax=chans.get("ax"), threshold=a.threshold_g * G, end=a.end)
+    out = {"record": str(a.record), "fs_hz": rec.fs, "impacts": found}
+    if a.out:
+        write_json(a.out / "impacts.json", out)
+        write_csv(a.out / "impacts.csv", ["t", "az", "az_cut", "az_halfsine"],
+                  [rec.t, chans["az"], wi.cut_record(rec.t, chans["az"], found), wi.halfsine_record(rec.t, found)])
+        f, A = wi.spectrum(chans["az"], rec.fs)
+        write_csv(a.out / "spectrum.csv", ["f_hz", "amplitude_m_s2"], [f, A])
+    lines = [f"{len(found)} impacts in {a.record}"]
+    for i, m in enumerate(found, 1):
+        lines.append(f"  {i}: {m['t_start']:.3f}–{m['t_end']:.3f} s, peak {m['peak_g']:.3f} g, "
+                     f"{m['duration_ms']:.1f} ms, Δv {m['dv_m_s']:.3f} m/s (half-sine {m['halfsine_dv_error_pct']:+.2f} %)")
+    _emit(a, out, "\n".join(lines))

@@ -1,0 +1,62 @@
+"""`sms-mj metrics`: injury and exposure metrics of a seat record."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from sms_mj.cli._common import _common, _emit, _exposure, _exposure_args
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    me = sub.add_parser("metrics", help="injury and exposure metrics of a seat acceleration record")
+    me.add_argument("--record", type=Path, required=True,
+                    help="CSV: t [s] and any of ax, ay, az (m/s², kinematic: 0 at rest)")
+    me.add_argument("--units", choices=("si", "g"), default="si", help="units of ax, ay, az in --record")
+    me.add_argument("--accelerometer", action="store_true",
+                    help="the record is raw specific force (+1 g at rest on z); g is subtracted from az")
+    me.add_argument("--deck", type=Path, help="deck record (same format) for transmissibility factors")
+    me.add_argument("--impacts", help="impact windows 't0:t1,t0:t1' in s (default: found from az)")
+    me.add_argument("--lumbar-out", type=Path, help="CSV of the lumbar responses at 160 Hz: t, alx, aly, alz")
+    _exposure_args(me)
+    _common(me)
+    me.set_defaults(func=run)
+
+
+def _impact_spans(text):
+    spans = []
+    for part in text.split(","):
+        try:
+            t0, t1 = (float(v) for v in part.split(":"))
+        except ValueError:
+            raise InputError(f"--impacts {text!r}: each window is start:end in s, comma-separated "
+                             f"(bad part {part!r})") from None
+        spans.append((t0, t1))
+    return spans
+
+
+def run(a):
+    from sms_mj.injury.records import read_seat_record
+    from sms_mj.injury.report import seat_metrics, summary_text
+    from sms_mj.injury.shock import find_impacts, windows_from_times
+    from sms_mj.io import write_csv, write_json
+
+    exposure = _exposure(a)
+    rec = read_seat_record(a.record, units=a.units, accelerometer=a.accelerometer)
+    windows = (windows_from_times(rec.t, _impact_spans(a.impacts)) if a.impacts
+               else find_impacts(rec.get("az"), rec.fs))
+    deck_peak = deck_peaks = None
+    if a.deck:
+        deck = read_seat_record(a.deck, units=a.units, accelerometer=a.accelerometer)
+        dz = np.interp(rec.t, deck.t, deck.get("az"))
+        deck_peak = float(dz.max())
+        deck_peaks = [float(dz[i0:i1].max()) for i0, i1 in windows]
+    m, (tl, lum) = seat_metrics(rec, exposure, iso2631_5=a.iso2631_5, windows=windows,
+                                deck_peak=deck_peak, deck_impact_peaks=deck_peaks)
+    if a.lumbar_out:
+        z = np.zeros_like(tl)
+        write_csv(a.lumbar_out, ["t", "alx", "aly", "alz"], [tl, lum.get("alx", z), lum.get("aly", z), lum["alz"]])
+    if a.out:
+        write_json(a.out / "metrics.json", m)
+    _emit(a, m, summary_text(m))

@@ -1,0 +1,40 @@
+"""`sms-mj seat-study`: seat A's section 5.3 studies and seat B's segment convergence."""
+from __future__ import annotations
+
+import numpy as np
+
+from sms_mj.cli._common import _common, _emit
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    ss = sub.add_parser("seat-study", help="seat A geometry and frequency studies of section 5.3, seat B's segment "
+                        "convergence (CSV + PNG with --out)")
+    ss.add_argument("--study", required=True,
+                    choices=("stroke", "height", "frequency-map", "occupant-mass", "leaf-segments"),
+                    help="stroke (fig. 5.7), height (5.8), frequency-map (5.10), occupant-mass (5.11), "
+                         "leaf-segments (seat B's chain against n, C.17 and the FEM)")
+    ss.add_argument("--n", type=int, default=11, help="frequency-map: grid points per axis (default 11)")
+    _common(ss)
+    ss.set_defaults(func=run)
+
+
+def run(a):
+    from sms_mj.studies import seat_studies as studies
+
+    if not 3 <= a.n <= 60:
+        raise InputError(f"--n {a.n}: accepted 3–60 grid points per axis")
+    res = studies.run(a.study, n=a.n)
+    out = {"study": a.study}
+    if a.study == "frequency-map":
+        f = res["f1_hz"]
+        out.update(L13_m=res["L13_m"].tolist(), Lj_m=res["Lj_m"].tolist(),
+                   f1_hz=[[None if not np.isfinite(v) else float(v) for v in row] for row in f],
+                   setting_pct=res["setting_pct"], occupant_kg=res["occupant_kg"],
+                   f1_range_hz=[float(np.nanmin(f)), float(np.nanmax(f))] if np.isfinite(f).any() else None)
+    else:
+        out["rows"] = res["rows"]
+    if a.out:
+        out["files"] = studies.write_outputs(a.study, res, a.out)
+    _emit(a, out, "\n".join(str(r) for r in out.get("rows", [])) or
+          f"f1 over the map {out['f1_range_hz']} Hz; {int(np.isnan(res['f1_hz']).sum())} points not assembled")

@@ -1,0 +1,101 @@
+"""`sms-mj simulate`: a dynamic run of a model or seat on a deck input (MuJoCo, or the FEM for a seat)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from sms_mj import G
+from sms_mj.cli._common import (PULSE_CHANNELS, _build_model, _check_pulse, _common, _deck, _emit, _exposure,
+                                _exposure_args, _load_seat, _model_args)
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    s = sub.add_parser("simulate", help="dynamic run of a seat model on a deck excitation")
+    _model_args(s)
+    s.add_argument("--pulse", choices=None, help="half-sine (default for sdof and drop)")
+    s.add_argument("--peak-g", type=float, default=4.0, help="pulse peak, g (default 4)")
+    s.add_argument("--duration-ms", type=float, default=200.0, help="pulse duration, ms (default 200)")
+    s.add_argument("--channel", choices=("heave", "surge", "pitch"), default="heave",
+                   help="which deck motion the pulse drives (pitch: --peak-g is read as rad/s²)")
+    s.add_argument("--drop", action="store_true", help="drop-test mode: fall at Δv, the pulse stops the deck")
+    s.add_argument("--record", type=Path, help="CSV deck record: t [s] and any of ax, az, pitch_acc")
+    s.add_argument("--units", choices=("si", "g"), default="si", help="units of ax, az in --record")
+    s.add_argument("--duration", type=float, help="simulated time, s")
+    s.add_argument("--dt", type=float, help="time step, s (default: from the stiffest element)")
+    s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
+    s.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass of accelerations, Hz")
+    s.add_argument("--rerun", nargs="?", const="", help="write a rerun recording (default logs/<model>.rrd)")
+    s.add_argument("--solver", choices=("mujoco", "fem"), default="mujoco",
+                   help="with --seat: mujoco (default) or the reference FEM on the same file")
+    s.add_argument("--metrics", action="store_true",
+                   help="add the injury and exposure metrics of the seat acceleration (key 'metrics')")
+    _exposure_args(s)
+    _common(s)
+    s.set_defaults(func=run)
+
+
+def run(a):
+    from sms_mj.api import metrics, simulate
+    from sms_mj.io import write_csv, write_json
+
+    if a.solver == "fem":
+        return _simulate_fem(a)
+    model = _build_model(a)
+    deck = _deck(a, model)
+    res = simulate(model, deck, duration=a.duration, dt=a.dt, integrator=a.integrator, lowpass_hz=a.lowpass_hz)
+    s = res.summary.to_dict()
+    s["model"] = model.name
+    if getattr(a, "seat", None) is not None:
+        s["peak_seat_accel_horizontal_g"] = s["peak_seat_accel_x_g"]
+    if a.metrics:
+        s["metrics"] = metrics(res, exposure=_exposure(a), iso2631_5=a.iso2631_5).to_dict()
+    if a.out:
+        cols = [res.t, res.deck["ax"], res.deck["az"], res.deck["pitch_acc"], res.seat_acc[:, 0], res.seat_acc[:, 2]]
+        header = ["t", "deck_ax", "deck_az", "deck_pitch_acc", "seat_ax", "seat_az"]
+        for i, n in enumerate(res.element_names):
+            cols += [res.lengths[:, i], res.rates[:, i], res.forces[:, i]]
+            header += [f"{n}_length", f"{n}_rate", f"{n}_force"]
+        if res.angle is not None:
+            cols.append(res.angle)
+            header.append("theta")
+        write_csv(a.out / "timeseries.csv", header, cols)
+        write_json(a.out / "summary.json", s)
+    if a.rerun is not None:
+        from sms_mj.recording import tendon_points, write_recording
+
+        path = Path("logs") / f"{model.name}.rrd" if a.rerun == "" else Path(a.rerun)
+        write_recording(res, path, tendon_points=tendon_points(model, res))
+        s["recording"] = str(path)
+    text = (f"{model.name}: peak seat acceleration {s['peak_seat_accel_g']:.3f} g at {s['time_of_peak_s']:.3f} s, "
+            f"TF {s['transmissibility'] if s['transmissibility'] is None else round(s['transmissibility'], 4)}, "
+            f"spring length {s['min_spring_length_m']:.4g}–{s['max_spring_length_m']:.4g} m, "
+            f"{s['bottoming_events']} bottoming events, dt {s['dt_s']:.3g} s")
+    if "theta_start_deg" in s:
+        text += f", θ {s['theta_start_deg']:.3f}° → {s['theta_end_deg']:.3f}°"
+    _emit(a, s, text)
+
+
+def _simulate_fem(a):
+    """`simulate --seat FILE --solver fem`: the same file and deck input in the reference FEM."""
+    from fem_reference.excitation import Channel, read_deck_csv
+
+    from sms_mj.studies.cross import fem_simulate
+
+    if a.seat is None:
+        raise InputError("--solver fem needs --seat FILE.toml (the FEM runs structure files)")
+    if a.drop:
+        raise InputError("--solver fem: the drop-test mode is not available in the FEM yet")
+    s = _load_seat(a)
+    if a.record is not None:
+        chans = read_deck_csv(a.record, a.units)
+        t_end = max(float(c.t[-1]) for c in chans.values())
+    else:
+        _check_pulse(a)
+        name = PULSE_CHANNELS[a.channel]
+        peak = a.peak_g * (G if name != "pitch_acc" else 1.0)
+        chans = {name: Channel("half-sine", peak=peak, duration=a.duration_ms / 1000, start=0.0)}
+        t_end = a.duration_ms / 1000
+    duration = a.duration if a.duration is not None else t_end + 2.0
+    out = fem_simulate(s, chans, duration=duration, dt=a.dt or 5e-4, lowpass_hz=a.lowpass_hz)
+    _emit(a, out, f"{s.name} (FEM): peak seat acceleration {out['peak_seat_accel_g']:.3f} g at "
+                  f"{out['time_of_peak_s']:.3f} s, horizontal {out['peak_seat_accel_horizontal_g']:.3f} g")

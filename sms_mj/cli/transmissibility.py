@@ -1,0 +1,31 @@
+"""`sms-mj transmissibility`: shock transmissibility curves (figures 2.3, 2.4)."""
+from __future__ import annotations
+
+from sms_mj.cli._common import _check_pulse, _common, _emit
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    t = sub.add_parser("transmissibility", help="shock transmissibility curves (figures 2.3, 2.4)")
+    t.add_argument("--peak-g", type=float, default=4.0)
+    t.add_argument("--duration-ms", type=float, default=200.0)
+    t.add_argument("--points", type=int, default=60, help="natural frequencies from 0.1 to 20 Hz")
+    _common(t)
+    t.set_defaults(func=run)
+
+
+def run(a):
+    from sms_mj.io import atomic_write, write_csv, write_json
+    from sms_mj.studies.transmissibility import plot, transmissibility_curves
+
+    _check_pulse(a)
+    if not (2 <= a.points <= 2000):
+        raise InputError(f"--points {a.points} is out of range: accepted 2..2000")
+    c = transmissibility_curves(peak_g=a.peak_g, duration_ms=a.duration_ms, n_fn=a.points)
+    if a.out:
+        write_json(a.out / "transmissibility.json", c)
+        header = ["fn_hz", "R"] + [f"tf_zeta_{z:g}" for z in c["zeta"]]
+        write_csv(a.out / "transmissibility.csv", header, [c["fn_hz"], c["R"][0], *c["tf"]])
+        atomic_write(a.out / "transmissibility.png", lambda p: plot(c, p))
+    text = "\n".join(f"zeta {z:g}: max TF {max(tf):.3f}" for z, tf in zip(c["zeta"], c["tf"]))
+    _emit(a, c, text)

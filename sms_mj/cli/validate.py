@@ -1,0 +1,64 @@
+"""`sms-mj validate`: the FEM validation suite and the MuJoCo ⇄ FEM cross-check (exit 1 when a case fails)."""
+from __future__ import annotations
+
+from sms_mj.cli._common import _common, _emit
+from sms_mj.errors import InputError
+
+
+def register(sub):
+    va = sub.add_parser("validate", help="validation suites (exit code 1 when a case fails)")
+    va.add_argument("--suite", choices=("fem", "cross"), required=True,
+                    help="fem: the reference solver's cases; cross: every library seat in MuJoCo and the FEM")
+    va.add_argument("--case", action="append", help="fem: run only these cases (repeatable)")
+    va.add_argument("--seat", action="append", help="cross: only these library seats (repeatable)")
+    va.add_argument("--reduced", action="store_true", help="cross: three design pulses and the record (CI)")
+    _common(va)
+    va.set_defaults(func=run)
+
+
+def _validate_cross(a):
+    from sms_mj.studies import cross
+    from sms_mj import seats
+    from sms_mj.io import write_json
+
+    for n in a.seat or []:
+        if n not in seats.SEATS:
+            raise InputError(f"--seat {n!r}: accepted {', '.join(seats.SEATS)}")
+    rows = cross.run_suite(a.seat or None, reduced=a.reduced)
+    out = {"suite": "cross", "cases": rows, "passed": all(r["passed"] for r in rows),
+           "failed": sum(not r["passed"] for r in rows)}
+    if a.out:
+        write_json(a.out / "validation.json", out)
+    lines = [f"{'ok  ' if r['passed'] else 'FAIL'} {r['seat']} / {r['case']}: vertical {r['mujoco']['peak_vertical_g']:.3f} "
+             f"vs {r['fem']['peak_vertical_g']:.3f} g ({r['rel_diff_peak_vertical']:.1e}), horizontal "
+             f"{r['mujoco']['peak_horizontal_g']:.3f} vs {r['fem']['peak_horizontal_g']:.3f} g, spring "
+             f"{r['diff_spring_length_m'] * 1e3:.3f} mm, time {r['diff_time_of_peak_s'] * 1e3:.2f} ms, bottoming "
+             f"{r['mujoco']['bottoming_events']}/{r['fem']['bottoming_events']}" for r in rows]
+    lines.append(f"{len(rows) - out['failed']}/{len(rows)} passed")
+    _emit(a, out, "\n".join(lines))
+    return 0 if out["passed"] else 1
+
+
+def run(a):
+    from fem_reference import validation
+    from sms_mj.io import write_json
+
+    if a.suite == "cross":
+        return _validate_cross(a)
+    if a.seat or a.reduced:
+        raise InputError("--seat and --reduced belong to --suite cross")
+
+    names = a.case or None
+    for n in names or []:
+        if n not in validation.CASES:
+            raise InputError(f"--case {n!r}: accepted {', '.join(validation.CASES)}")
+    rows = validation.run_suite(names)
+    out = {"suite": a.suite, "cases": rows, "passed": all(r["passed"] for r in rows),
+           "failed": sum(not r["passed"] for r in rows)}
+    if a.out:
+        write_json(a.out / "validation.json", out)
+    lines = [f"{'ok  ' if r['passed'] else 'FAIL'} {r['name']}: {r['quantity']}: reference {r['reference']:.6g}, "
+             f"value {r['value']:.6g}, error {r['rel_error']:.2e} (tolerance {r['tolerance']:.2g})" for r in rows]
+    lines.append(f"{len(rows) - out['failed']}/{len(rows)} passed")
+    _emit(a, out, "\n".join(lines))
+    return 0 if out["passed"] else 1

@@ -1,0 +1,341 @@
+"""Deck excitation: surge and heave acceleration and pitch angular acceleration.
+
+Conventions (SI, deck axes): x forward (surge), z up (heave), pitch about the deck's +y axis
+(y to port, so positive pitch puts the bow down).  ``ax`` and ``az`` are the kinematic
+acceleration of the deck origin expressed in deck axes (what deck-mounted accelerometers read
+with gravity removed: 0 at rest, −g in free fall); ``pitch_acc`` is the pitch angular
+acceleration in rad/s².  The deck starts at rest with zero pitch; pitch rate and angle are
+the exact integrals of ``pitch_acc`` (closed form for a half-sine, exact for the
+piecewise-linear interpolant of a record).
+
+Each channel is zero, an analytic half-sine, or sampled on any increasing time grid and
+interpolated linearly (zero before the first sample and after the last).  A half-sine of
+peak a_p and duration T has Δv = 2 a_p T / π (thesis eq. 4.5).
+
+The same numbers are packed into the model's ``sms_mj`` numeric field and evaluated at
+``d.time`` by the native passive callback (:func:`deck_state`), so the deck seen by MuJoCo
+is the input itself, not a sampled copy of it.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numba import njit
+
+from sms_mj import G
+from sms_mj.errors import InputError
+
+CHANNELS = ("ax", "az", "pitch_acc")
+ZERO, HALF_SINE, SAMPLED = 0, 1, 2
+
+MAGIC = 7263105.0
+LAYOUT_VERSION = 1
+HEADER = 24  # numeric slots before the sample arrays
+
+
+@dataclass(frozen=True)
+class HalfSine:
+    """Half-sine pulse a(t) = peak·sin(π (t − start)/duration) on [start, start + duration].
+
+    peak: m/s² (or rad/s² for pitch); duration, start: s.
+    """
+
+    peak: float
+    duration: float
+    start: float = 0.0
+
+    def __post_init__(self):
+        if not np.isfinite(self.peak):
+            raise InputError(f"peak={self.peak!r} must be finite")
+        if not (np.isfinite(self.duration) and self.duration > 0):
+            raise InputError(f"duration={self.duration!r} s is out of range: accepted duration > 0 s")
+        if not (np.isfinite(self.start) and self.start >= 0):
+            raise InputError(f"start={self.start!r} s is out of range: accepted start >= 0 s")
+
+    @property
+    def delta_v(self):
+        """Velocity change 2·peak·duration/π, m/s (eq. 4.5)."""
+        return 2.0 * self.peak * self.duration / math.pi
+
+    @property
+    def end(self):
+        return self.start + self.duration
+
+    def __call__(self, t):
+        t = np.asarray(t, dtype=float)
+        tau = t - self.start
+        inside = (tau >= 0) & (tau <= self.duration)
+        return np.where(inside, self.peak * np.sin(np.pi * np.clip(tau, 0, self.duration) / self.duration), 0.0)
+
+
+@dataclass(frozen=True)
+class Sampled:
+    """A sampled channel: ``values`` (shape (n,)) on the record's common time grid."""
+
+    values: np.ndarray
+
+
+@dataclass
+class DeckExcitation:
+    """Deck motion: any subset of ``ax``, ``az``, ``pitch_acc`` (missing ones are zero).
+
+    Each is a :class:`HalfSine` or, with ``t`` given (shape (n,), strictly increasing, s), an
+    array of shape (n,).  ``initial_velocity`` (m/s, deck axes, (vx, vz)) only affects the
+    reported absolute deck velocity: a frame moving at constant velocity is inertial, so the
+    relative motion does not depend on it (drop-test mode uses it).
+    """
+
+    ax: object = None
+    az: object = None
+    pitch_acc: object = None
+    t: np.ndarray | None = None
+    initial_velocity: tuple = (0.0, 0.0)
+    label: str = ""
+    _packed: np.ndarray = field(default=None, repr=False)
+
+    def __post_init__(self):
+        if self.t is not None:
+            t = np.asarray(self.t, dtype=float)
+            if t.ndim != 1 or t.size < 2:
+                raise InputError("record time column t must hold at least two samples")
+            bad = np.flatnonzero(~np.isfinite(t))
+            if bad.size:
+                raise InputError(f"record time column t is not finite at sample {bad[0]}")
+            nonincr = np.flatnonzero(np.diff(t) <= 0)
+            if nonincr.size:
+                i = nonincr[0] + 1
+                raise InputError(f"record time column t is not increasing at sample {i} (t={t[i]!r} after {t[i-1]!r})")
+            self.t = t
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if v is None or isinstance(v, HalfSine):
+                continue
+            if self.t is None:
+                raise InputError(f"channel {name} is sampled but no time column t was given")
+            arr = np.asarray(v, dtype=float)
+            if arr.shape != self.t.shape:
+                raise InputError(f"channel {name} has {arr.size} samples, the time column {self.t.size}")
+            bad = np.flatnonzero(~np.isfinite(arr))
+            if bad.size:
+                raise InputError(f"record column {name} is not finite at sample {bad[0]}")
+            setattr(self, name, arr)
+
+    # -- evaluation in Python (vectorised, same formulas as the native evaluator) -----------
+    def evaluate(self, t):
+        """Deck kinematics at times ``t`` (shape (n,), s).
+
+        Returns a dict of arrays of shape (n,): ``ax``, ``az`` (m/s²), ``pitch_acc`` (rad/s²),
+        ``pitch_rate`` (rad/s), ``pitch`` (rad).
+        """
+        packed = self.pack()
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        out = np.empty((t.size, 5))
+        _deck_many(packed, t, out)
+        return dict(ax=out[:, 0], az=out[:, 1], pitch_acc=out[:, 2], pitch_rate=out[:, 3], pitch=out[:, 4])
+
+    def deck_velocity(self, t):
+        """Absolute deck-origin velocity (vx, vz) in deck axes at ``t``, m/s, shape (n, 2).
+
+        Integrated with the exact half-sine integral or the trapezoid rule of the
+        piecewise-linear interpolant (exact for it).  Intended for translation-only decks;
+        with pitch the components are deck-axis integrals, not inertial velocities.
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        res = np.empty((t.size, 2))
+        for i, name in enumerate(("ax", "az")):
+            res[:, i] = self.initial_velocity[i] + _integral(getattr(self, name), self.t, t)
+        return res
+
+    @property
+    def peak_heave(self):
+        """max |az| of the input, m/s²."""
+        return _channel_peak(self.az, self.t)
+
+    @property
+    def duration(self):
+        """Time at which the last channel ends, s."""
+        ends = [0.0]
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                ends.append(v.end)
+            elif v is not None:
+                ends.append(float(self.t[-1]))
+        return max(ends)
+
+    @property
+    def is_active(self):
+        return any(getattr(self, n) is not None for n in CHANNELS)
+
+    def shortest_feature(self):
+        """Shortest time scale of the input (pulse duration or sample spacing), s."""
+        scales = []
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                scales.append(v.duration)
+        return min(scales) if scales else math.inf
+
+    def pack(self):
+        """The ``sms_mj`` numeric block, shape (HEADER + 6n,)."""
+        if self._packed is not None:
+            return self._packed
+        n = 0 if self.t is None else self.t.size
+        block = np.zeros(HEADER + 6 * n)
+        block[0] = MAGIC
+        block[1] = LAYOUT_VERSION
+        block[2] = 1.0  # gravity and deck loads on (the callback skips both when 0)
+        block[3] = G
+        block[4] = n
+        for c, name in enumerate(CHANNELS):
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                block[5 + c] = HALF_SINE
+                block[8 + 3 * c: 11 + 3 * c] = (v.peak, v.duration, v.start)
+            elif v is not None:
+                block[5 + c] = SAMPLED
+        if n:
+            t = self.t
+            block[HEADER:HEADER + n] = t
+            for c, name in enumerate(CHANNELS):
+                v = getattr(self, name)
+                if v is not None and not isinstance(v, HalfSine):
+                    block[HEADER + (1 + c) * n: HEADER + (2 + c) * n] = v
+            pa = block[HEADER + 3 * n: HEADER + 4 * n]
+            h = np.diff(t)
+            rate = _cumtrapz(t, pa)
+            # exact angle of the piecewise-linear pitch acceleration
+            dang = rate[:-1] * h + h * h * (pa[:-1] / 3.0 + pa[1:] / 6.0)
+            ang = np.concatenate([[0.0], np.cumsum(dang)])
+            # the deck is at rest before the record: pitch rate and angle start at zero
+            block[HEADER + 4 * n: HEADER + 5 * n] = rate
+            block[HEADER + 5 * n: HEADER + 6 * n] = ang
+        self._packed = block
+        return block
+
+
+def _channel_peak(v, t):
+    if v is None:
+        return 0.0
+    if isinstance(v, HalfSine):
+        return abs(v.peak)
+    return float(np.max(np.abs(v)))
+
+
+def _cumtrapz(t, v):
+    """∫ v dt from t[0] at every sample, exact for the piecewise-linear interpolant; shape (n,)."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t) * (v[:-1] + v[1:]))])
+
+
+def _integral(v, tgrid, t):
+    if v is None:
+        return np.zeros_like(t)
+    if isinstance(v, HalfSine):
+        tau = np.clip(t - v.start, 0.0, v.duration)
+        return v.peak * v.duration / math.pi * (1.0 - np.cos(math.pi * tau / v.duration))
+    cum = _cumtrapz(tgrid, v)
+    vi = np.interp(t, tgrid, v, left=0.0, right=0.0)
+    k = np.clip(np.searchsorted(tgrid, t, side="right") - 1, 0, tgrid.size - 1)
+    part = cum[k] + 0.5 * (t - tgrid[k]) * (v[k] + vi)
+    part = np.where(t < tgrid[0], 0.0, part)
+    return np.where(t >= tgrid[-1], cum[-1], part)
+
+
+def half_sine_deck(*, peak, duration, channel="az", start=0.0):
+    """A deck excitation with one half-sine channel (peak in m/s², duration in s)."""
+    if channel not in CHANNELS:
+        raise InputError(f"channel={channel!r}: accepted {CHANNELS}")
+    return DeckExcitation(**{channel: HalfSine(peak, duration, start)})
+
+
+def drop_test_deck(pulse: HalfSine):
+    """Drop-test mode (appendix F.1): the seat falls at −Δv with its deck, the deck is stopped
+    by the heave pulse and stays at rest afterwards."""
+    return DeckExcitation(az=pulse, initial_velocity=(0.0, -pulse.delta_v), label="drop")
+
+
+# ---- native evaluator (shared by the passive callback and DeckExcitation.evaluate) -----------
+
+@njit(cache=True, inline="always")
+def _half_sine(peak, dur, start, t):
+    tau = t - start
+    if tau < 0.0 or tau > dur:
+        return 0.0
+    return peak * math.sin(math.pi * tau / dur)
+
+
+@njit(cache=True)
+def _find(tg, n, t):
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if tg[mid] <= t:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@njit(cache=True)
+def deck_state(num, t):
+    """(ax, az, pitch_acc, pitch_rate, pitch) at time t from a packed block ``num``."""
+    n = int(num[4])
+    res = np.zeros(5)
+    k = 0
+    inside = False
+    if n > 0:
+        t0 = num[HEADER]
+        tn = num[HEADER + n - 1]
+        inside = t0 <= t <= tn
+        if inside:
+            k = _find(num[HEADER:HEADER + n], n, t)
+            if k >= n - 1:
+                k = n - 2
+    for c in range(3):
+        typ = num[5 + c]
+        if typ == HALF_SINE:
+            res[c] = _half_sine(num[8 + 3 * c], num[9 + 3 * c], num[10 + 3 * c], t)
+        elif typ == SAMPLED and inside:
+            base = HEADER + (1 + c) * n
+            tk = num[HEADER + k]
+            h = num[HEADER + k + 1] - tk
+            s = (t - tk) / h
+            res[c] = num[base + k] * (1.0 - s) + num[base + k + 1] * s
+    typ = num[7]
+    if typ == HALF_SINE:
+        peak, dur, start = num[14], num[15], num[16]
+        tau = t - start
+        if tau <= 0.0:
+            pass
+        elif tau < dur:
+            res[3] = peak * dur / math.pi * (1.0 - math.cos(math.pi * tau / dur))
+            res[4] = peak * dur / math.pi * (tau - dur / math.pi * math.sin(math.pi * tau / dur))
+        else:
+            we = 2.0 * peak * dur / math.pi
+            res[3] = we
+            res[4] = peak * dur * dur / math.pi + we * (tau - dur)
+    elif typ == SAMPLED and n > 0:
+        pa = HEADER + 3 * n
+        pr = HEADER + 4 * n
+        pg = HEADER + 5 * n
+        if t >= num[HEADER + n - 1]:
+            tau = t - num[HEADER + n - 1]
+            res[3] = num[pr + n - 1]
+            res[4] = num[pg + n - 1] + num[pr + n - 1] * tau
+        elif inside:
+            tk = num[HEADER + k]
+            h = num[HEADER + k + 1] - tk
+            tau = t - tk
+            a0 = num[pa + k]
+            slope = (num[pa + k + 1] - a0) / h
+            res[3] = num[pr + k] + a0 * tau + 0.5 * slope * tau * tau
+            res[4] = num[pg + k] + num[pr + k] * tau + 0.5 * a0 * tau * tau + slope * tau ** 3 / 6.0
+    return res
+
+
+@njit(cache=True)
+def _deck_many(num, t, out):
+    for i in range(t.size):
+        out[i, :] = deck_state(num, t[i])

@@ -1,0 +1,388 @@
+"""Scenarios: static equilibrium, dynamic runs on a moving deck, run outputs and summary."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from scipy import optimize
+
+from sms_mj import G
+from sms_mj.engine.deck import DeckExcitation
+from sms_mj.errors import InputError, InstabilityError
+from sms_mj.waves.filters import lowpass
+from sms_mj.engine.physics import SeatPhysics, absolute_acceleration
+from sms_mj.engine import timestep as _timestep
+
+_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL, mujoco.mjtWarning.mjWARN_BADQPOS)
+
+
+REST_DT = 1e-4  # s: the largest step a rest state is solved at (static_equilibrium)
+
+
+def static_equilibrium(model, *, with_loads=False, extra_load=None, qpos0=None, dt=1e-3):
+    """Static equilibrium under gravity, spring preload and (optionally) the static loads.
+
+    Solves qacc(qpos, qvel = 0) = 0 (Newton–Powell, scipy ``root``) on the compiled model, so
+    the returned state is an exact rest state of the simulated system.  ``extra_load``
+    replaces the model's loads: {body: (fx, fy, fz)} in N.  Returns qpos, shape (nq,).
+    """
+    m = model.compile(dt=dt)
+    ph = SeatPhysics(model, m)
+    d = ph.d
+    loads = model.loads if extra_load is None else extra_load
+    # no step is taken here: a tiny step lifts MuJoCo's 2·dt floor on the constraints' time
+    # constant, so the rest state is that of (nearly) hard constraints
+    m.opt.timestep = min(dt, REST_DT)
+
+    def set_loads():
+        d.xfrc_applied[:] = 0
+        if with_loads:
+            for body, f in loads.items():
+                d.xfrc_applied[m.body(body).id, :3] = f
+
+    q = m.qpos0.copy() if qpos0 is None else np.asarray(qpos0, float).copy()
+
+    def resid(x):
+        d.qpos[:] = x
+        d.qvel[:] = 0
+        set_loads()
+        mujoco.mj_forward(m, d)
+        return d.qacc.copy()
+
+    scale = max(1.0, float(np.max(np.abs(resid(q)))))
+    # the residual cannot fall below the closures' noise floor: a 1e-12 m violation through an
+    # equality of time constant tc = 2·dt (clamped) shows as (1/tc)²·1e-12 m/s² of acceleration
+    tol = 1e-7 * scale + (1.0 / (2.0 * m.opt.timestep)) ** 2 * 1e-12 * (m.neq > 0)
+    sol = optimize.root(resid, q, method="hybr", options=dict(xtol=1e-13))
+    r = resid(sol.x)
+    if not np.all(np.isfinite(r)) or np.max(np.abs(r)) > tol:
+        # far from the start (a soft setting): settle by damped relaxation, then Newton again
+        sol.x = _relax(model, m, d, q, set_loads)
+        sol = optimize.root(resid, sol.x, method="hybr", options=dict(xtol=1e-13))
+        r = resid(sol.x)
+    for _ in range(3):  # polish (stiff closures make the finite-difference Jacobian poor)
+        if np.all(np.isfinite(r)) and np.max(np.abs(r)) <= tol:
+            break
+        sol = optimize.root(resid, sol.x, method="lm", options=dict(xtol=1e-15, ftol=1e-15))
+        r = resid(sol.x)
+    if not np.all(np.isfinite(sol.x)) or not np.all(np.isfinite(r)) or np.max(np.abs(r)) > tol:
+        raise InstabilityError(f"static equilibrium of {model.name!r} not found (residual qacc {np.max(np.abs(r)):.3g})")
+    return sol.x
+
+
+def _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, chunk):
+    """Step n times in chunks with ``mujoco.rollout`` (no Python per step), filling sd (n, nsensordata)
+    with the sensor data after each step and qp (n, nq) with the position each step started
+    from; checks ``stop`` on the last row of each chunk past k_after.  Returns the steps taken."""
+    from mujoco import rollout
+
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    size = mujoco.mj_stateSize(m, spec)
+    state0 = np.empty(size)
+    mujoco.mj_getState(m, d, state0, spec)
+    qadr = 1  # FULLPHYSICS: time, then qpos
+    k = 0
+    while k < n:
+        c = min(chunk, n - k)
+        st, sens = rollout.rollout(m, d, state0[None, :], nstep=c)
+        st, sens = st[0], sens[0]
+        sd[k:k + c] = sens
+        qp[k] = state0[qadr:qadr + m.nq]
+        qp[k + 1:k + c] = st[:c - 1, qadr:qadr + m.nq]
+        state0 = st[c - 1].copy()
+        k += c
+        if stop is not None and k - 1 >= k_after and stop(ph, sd[k - 1]):
+            break
+    mujoco.mj_setState(m, d, state0, spec)
+    return k
+
+
+def _cached_static(model, dt=1e-3, qpos0=None):
+    """The unloaded static equilibrium, computed once per model description and step (a sweep
+    simulates one model window after window; the rest state does not depend on the deck input).
+
+    The step matters where the model has equality constraints: MuJoCo clamps their time
+    constant to 2·dt, and a closure's rest violation scales with its square, so a rest state
+    solved at another step starts the run with a spurious closure force (a kick)."""
+    h = min(float(dt), REST_DT)
+    key = (tuple(model.equality_solref), tuple(model.equality_solimp), model.gravity, h)
+    cache = model.__dict__.setdefault("_static_cache", {})
+    if key not in cache:
+        cache[key] = static_equilibrium(model, dt=h, qpos0=qpos0)
+    return cache[key].copy()
+
+
+def _relax(model, m, d, q, set_loads, *, seconds=20.0):
+    """Rest state reached by integrating with added joint damping (the static path's start for
+    Newton when the equilibrium is far from the model's reference pose).  Returns qpos."""
+    from sms_mj.engine.timestep import joint_stiffest
+
+    saved, saved_h, saved_i = m.dof_damping.copy(), m.opt.timestep, m.opt.integrator
+    try:
+        mujoco.mj_resetData(m, d)
+        d.qpos[:] = q
+        mujoco.mj_forward(m, d)
+        # about critical damping for a 2 Hz suspension mode: c = 2 ω M_ii, ω = 4π rad/s
+        m.dof_damping[:] = np.maximum(saved, 4 * np.pi * 2 * np.diag(_dense_mass(m, d)))
+        wj, _ = joint_stiffest(m, d)
+        m.opt.timestep = min(1e-3, 1.0 / wj) if wj > 0 else 1e-3  # stable for segment chains' hinges
+        # joint damping on chain coordinates is stiff: integrate it implicitly
+        m.opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+        n = int(seconds / m.opt.timestep)
+        for _ in range(n):
+            set_loads()
+            mujoco.mj_step(m, d)
+            if not np.all(np.isfinite(d.qpos)):
+                break
+            if np.max(np.abs(d.qvel)) < 1e-9:
+                break
+        return d.qpos.copy()
+    finally:
+        m.dof_damping[:] = saved
+        m.opt.timestep = saved_h
+        m.opt.integrator = saved_i
+
+
+def _dense_mass(m, d):
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)
+    return M
+
+
+@dataclass
+class Result:
+    """Time histories of one run (arrays of shape (n,) or (n, k); SI, deck axes)."""
+
+    model: object
+    t: np.ndarray
+    dt: float
+    omega_max: float
+    stiffest: str
+    deck: dict
+    deck_velocity: np.ndarray
+    seat_rel_pos: np.ndarray
+    seat_rel_vel: np.ndarray
+    seat_rel_acc: np.ndarray
+    seat_acc: np.ndarray
+    element_names: list
+    lengths: np.ndarray
+    rates: np.ndarray
+    forces: np.ndarray
+    zones: np.ndarray
+    events: list
+    angle: np.ndarray | None
+    qpos: np.ndarray
+    body_pos: np.ndarray
+    lowpass_hz: float | None = None
+    summary: Summary | None = None
+
+    @property
+    def springs(self):
+        return [i for i, e in enumerate(self.model.elements) if e.is_spring]
+
+
+def _events(model, t, zones):
+    """Entries into the transition zone (|zone| = 1) and the hard zone (|zone| = 2)."""
+    out = []
+    for i, el in enumerate(model.elements):
+        if not el.is_spring:
+            continue
+        z = zones[:, i]
+        a = np.abs(z)
+        prev = np.concatenate([[0.0], a[:-1]])
+        for k in np.flatnonzero((a > prev) & (a >= 1)):
+            kind = "hard" if a[k] >= 2 else "transition"
+            out.append(dict(element=el.name, kind=kind, end="long" if z[k] > 0 else "short", t=float(t[k])))
+    return out
+
+
+def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
+             start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
+             initial_qpos=None, stop=None, stop_after=0.0):
+    """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
+
+    duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
+
+    stop: optional ``stop(physics, sensordata_row) -> bool`` checked every 10 ms of simulated
+    time once t ≥ ``stop_after`` s; the run ends (and its arrays are cut) at the first True.
+
+    dt: step, s (None: chosen from the stiffest element, see :mod:`sms_mj.engine.timestep`).
+    start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).
+    loads: apply the model's step loads from t = 0.  lowpass_hz: optional zero-phase
+    Butterworth low-pass of the reported accelerations.  Returns a :class:`Result`.
+    """
+    deck = deck or DeckExcitation()
+    if duration is None:
+        duration = model.run_duration(deck)
+    if not (np.isfinite(duration) and duration > 0):
+        raise InputError(f"duration {duration!r} s is out of range: accepted duration > 0 s")
+    integ = integrator.upper()
+    if integ not in _timestep.STABLE:
+        raise InputError(f"integrator {integrator!r}: accepted {sorted(_timestep.STABLE)}")
+    if initial_qpos is not None:
+        q0 = np.asarray(initial_qpos, float)
+    else:
+        q0 = _cached_static(model) if start == "static" else None
+    m = model.compile(deck=deck, dt=1e-3, integrator=integ)
+    ph = SeatPhysics(model, m)
+    if q0 is not None:
+        ph.d.qpos[:] = q0
+    h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=deck.shortest_feature())
+    m.opt.timestep = h
+    if initial_qpos is None and start == "static" and m.neq > 0 and h < REST_DT:
+        q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
+    d = ph.d
+    mujoco.mj_resetData(m, d)
+    if q0 is not None:
+        d.qpos[:] = q0
+    ph.apply_loads(loads)
+    n = int(round(duration / h)) + 1
+    sd = np.empty((n, m.nsensordata))
+    qp = np.empty((n, m.nq))
+    nb = m.nbody
+    xp = np.empty((n, nb, 3)) if record_bodies else np.empty((0, nb, 3))
+    every = max(1, int(round(0.01 / h)))
+    k_after = int(math.ceil(stop_after / h))
+    if record_bodies or np.any(d.xfrc_applied):
+        for k in range(n):
+            qp[k] = d.qpos
+            mujoco.mj_step(m, d)
+            sd[k] = d.sensordata
+            if record_bodies:
+                xp[k] = d.xpos  # positions of the state stepped from (mj_step runs forward first)
+            if stop is not None and k >= k_after and k % every == 0 and stop(ph, sd[k]):
+                n = k + 1
+                sd, qp, xp = sd[:n], qp[:n], xp[:n] if record_bodies else xp
+                break
+    else:
+        n = _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, max(every, 256))
+        sd, qp = sd[:n], qp[:n]
+    bad = [int(d.warning[wi].number) for wi in _WARNINGS]
+    if any(bad) or not np.all(np.isfinite(sd)):
+        k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
+        where = f" at t = {k * h:.4g} s" if k is not None else ""
+        raise InstabilityError(
+            f"simulation of {model.name!r} became unstable{where} (MuJoCo warnings {bad}, dt = {h:.3g} s, "
+            f"stiffest element '{name}', ω_max = {w:.4g} rad/s at the start); "
+            f"retry with dt {h / 4:.3g} or less, or check that no element is driven past its limits")
+    t = np.arange(n) * h
+    ds = deck.evaluate(t)
+    rel_pos = ph.sensor("seat_pos", sd)
+    rel_vel = ph.sensor("seat_vel", sd)
+    rel_acc = ph.sensor("seat_acc", sd).copy()
+    seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
+    L = np.stack([ph.sensor(f"{e.name}_length", sd)[:, 0] for e in model.elements], axis=1)
+    V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
+    F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
+    Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
+    for i, e in enumerate(model.elements):
+        # the end points passed through each other: the length reached (nearly) zero within
+        # one step, i.e. a cusp where the length rate flips sign
+        k = int(np.argmin(L[:, i]))
+        vk = max(abs(V[max(k - 1, 0), i]), abs(V[min(k + 1, n - 1), i]))
+        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h:
+            raise InstabilityError(
+                f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
+                "its end points passed through each other, so the result would be wrong; "
+                "lengthen the element (for sdof: the parameter spring_length) or add bottoming")
+    angle = None
+    if model.angle_joint is not None:
+        angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset
+    if lowpass_hz:
+        seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+        rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+    res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
+                 deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
+                 seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
+                 lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
+                 qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz)
+    res.summary = summarise(res)
+    return res
+
+
+@dataclass(frozen=True)
+class Summary:
+    """Summary of one run (the ``simulate --json`` keys).  Accelerations in g where the name
+    ends in ``_g`` (labelled at the edge), everything else SI; ``summary["key"]`` reads a
+    field by its JSON key.
+
+    transmissibility: seat peak / deck peak (eq. 2.29), None without a vertical deck input;
+    min/max_spring_length_m: the main spring's (the model's ``main_spring``, else its first
+    spring); events: entries into the transition (|zone| = 1) and hard (|zone| = 2) zones,
+    dicts (element, kind, end "short"|"long", t s); bottoming_events counts the hard ones;
+    theta_*_deg: only for models with an angle joint."""
+
+    peak_seat_accel_g: float
+    time_of_peak_s: float
+    peak_seat_accel_x_g: float
+    peak_deck_accel_g: float
+    transmissibility: float | None
+    min_spring_length_m: float
+    max_spring_length_m: float
+    min_element_length_m: dict
+    max_element_length_m: dict
+    bottoming_events: int
+    transition_events: int
+    events: list
+    dt_s: float
+    omega_max_rad_s: float
+    stiffest_element: str
+    duration_s: float
+    lowpass_hz: float | None
+    theta_start_deg: float | None = None
+    theta_end_deg: float | None = None
+
+    _OPTIONAL = ("theta_start_deg", "theta_end_deg")
+
+    def __getitem__(self, key):
+        if key not in self.__dataclass_fields__ or (key in self._OPTIONAL and getattr(self, key) is None):
+            raise KeyError(key)
+        return getattr(self, key)
+
+    def __contains__(self, key):
+        try:
+            self[key]
+        except KeyError:
+            return False
+        return True
+
+    def to_dict(self) -> dict:
+        """The JSON object (the optional angle keys only where the model has an angle)."""
+        return {k: getattr(self, k) for k in self.__dataclass_fields__
+                if not (k in self._OPTIONAL and getattr(self, k) is None)}
+
+
+def summarise(res) -> Summary:
+    """Summary of a run: peaks in g (labelled), transmissibility (eq. 2.29), lengths in m."""
+    az_seat = res.seat_acc[:, 2]
+    az_deck = res.deck["az"]
+    k = int(np.argmax(az_seat))
+    deck_peak = float(np.max(az_deck))
+    springs = res.springs or list(range(len(res.element_names)))
+    main = getattr(res.model, "main_spring", None)
+    Ls = res.lengths[:, res.element_names.index(main) if main in res.element_names else springs[0]]
+    theta = {}
+    if res.angle is not None:
+        theta = dict(theta_start_deg=math.degrees(res.angle[0]), theta_end_deg=math.degrees(res.angle[-1]))
+    return Summary(
+        peak_seat_accel_g=float(az_seat[k] / G),
+        time_of_peak_s=float(res.t[k]),
+        peak_seat_accel_x_g=float(np.max(np.abs(res.seat_acc[:, 0])) / G),
+        peak_deck_accel_g=deck_peak / G,
+        transmissibility=float(az_seat[k] / deck_peak) if deck_peak > 0 else None,
+        min_spring_length_m=float(np.min(Ls)),
+        max_spring_length_m=float(np.max(Ls)),
+        min_element_length_m={n: float(np.min(res.lengths[:, i])) for i, n in enumerate(res.element_names)},
+        max_element_length_m={n: float(np.max(res.lengths[:, i])) for i, n in enumerate(res.element_names)},
+        bottoming_events=sum(1 for e in res.events if e["kind"] == "hard"),
+        transition_events=sum(1 for e in res.events if e["kind"] == "transition"),
+        events=res.events,
+        dt_s=res.dt,
+        omega_max_rad_s=res.omega_max,
+        stiffest_element=res.stiffest,
+        duration_s=float(res.t[-1]),
+        lowpass_hz=res.lowpass_hz,
+        **theta,
+    )

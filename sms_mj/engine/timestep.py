@@ -1,0 +1,125 @@
+"""Time-step choice from the stiffest element.
+
+For each element, the mass it acts on is m_eff = 1/(J M⁻¹ Jᵀ) at the starting configuration;
+a spring's highest frequency is ω = √(k_max/m_eff) (k_max: the largest tangent stiffness the
+law can reach, i.e. the bottomed stiffness) and a damper's rate is c/m_eff.  The step is
+h = 0.3/ω_max (ω_max also over the joints' own springs, the hinges of beam segment chains:
+the largest eigenvalue of M⁻¹K) (RK4 is accurate at h·ω ≈ 0.2–0.5, notes/mujoco-4.md), at most ``h_max`` and at
+most 1/200 of the shortest input feature (pulse duration).  A law whose force jumps (the
+legacy bottoming) makes fixed-step RK4 first order at each crossing: the misplaced impulse
+moves the mass by about ½(ΔF/m_eff)h² at once, and leaves a velocity error of about
+ΔF·h/(2 m_eff) that keeps moving it on the element's own time scale 1/ω0, ω0 = √(k0/m_eff).
+The step is therefore also kept below √(2·ε·ℓ·m_eff/ΔF) (ε = 1e-6) and below
+2·ε_v·ℓ·√(k0·m_eff)/ΔF (ε_v = 1e-4), ℓ the distance of the jump from the free length.
+Measured: on linkage-f3 (F.4) the angle error is 4e-3 rad at h = 1 ms; on a random linkage
+the position rule alone (h = 2.2e-4 s) left 1.9e-3 rad, the velocity rule brings it to the
+1e-4 level (5e-5 rad at 1e-5 s, converging at first order).
+A requested step with
+h·ω_max above the integrator's stability bound is refused.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sms_mj.errors import InputError
+
+ACCURATE = 0.3
+STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
+
+
+def stiffest(model, meff):
+    """(ω_max rad/s, element name, description) of the stiffest element; ``meff``: the mass
+    along each element, kg, shape (n_elements,) (``SeatPhysics.effective_masses``)."""
+    best = (0.0, None, "")
+    for el, me in zip(model.elements, meff):
+        if not np.isfinite(me):
+            continue
+        if el.is_spring:
+            w = math.sqrt(el.max_stiffness() / me)
+            why = f"k_max={el.max_stiffness():.4g} N/m on m_eff={me:.4g} kg"
+        else:
+            w = el.params["c"] / me
+            why = f"c={el.params['c']:.4g} N·s/m on m_eff={me:.4g} kg"
+        if w > best[0]:
+            best = (w, el.name, why)
+    return best
+
+
+JUMP_EPS = 1e-6
+JUMP_EPS_V = 1e-4
+
+
+def jump_step(model, meff):
+    """Largest step that resolves every force jump, s (inf without jumps)."""
+    h = math.inf
+    for el, me in zip(model.elements, meff):
+        fj = getattr(el.module, "force_jump", None)
+        if fj is None or not np.isfinite(me):
+            continue
+        dF, ell = fj(*el.param_tuple())
+        if dF > 0:
+            h = min(h, math.sqrt(2 * JUMP_EPS * ell * me / dF),
+                    2 * JUMP_EPS_V * ell * math.sqrt(el.params["k0"] * me) / dF)
+    return h
+
+
+def joint_stiffest(m, d):
+    """(ω_max rad/s, joint name) of the joints' own springs (MuJoCo joint stiffness: the
+    hinges of beam segment chains): the largest eigenvalue of M⁻¹K at the current state,
+    K the diagonal of the joint stiffnesses.  (0, None) without stiff joints."""
+    import mujoco
+
+    k = np.zeros(m.nv)
+    for j in range(m.njnt):
+        if m.jnt_stiffness[j] > 0:
+            k[m.jnt_dofadr[j]] = m.jnt_stiffness[j]
+    if not np.any(k > 0):
+        return 0.0, None
+    mujoco.mj_forward(m, d)
+    M = np.zeros((m.nv, m.nv))
+    mujoco.mj_fullM(m, d, M)
+    # restrict to the motions the equality constraints allow (a welded closing segment does not
+    # rotate against what it is welded to)
+    rows = np.flatnonzero(d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    N = np.eye(m.nv)
+    if rows.size:
+        J = d.efc_J.reshape(d.nefc, m.nv)[rows] if d.efc_J.size == d.nefc * m.nv else _dense_efc_J(m, d)[rows]
+        _, sv, vt = np.linalg.svd(J)
+        rank = int(np.sum(sv > 1e-9 * (sv[0] if sv.size else 1.0)))
+        N = vt[rank:].T
+    K = np.diag(k)
+    lam, vec = np.linalg.eig(np.linalg.solve(N.T @ M @ N, N.T @ K @ N))
+    i = int(np.argmax(lam.real))
+    dof = int(np.argmax(np.abs(N @ vec[:, i].real)))
+    jnt = int(m.dof_jntid[dof])
+    return float(np.sqrt(max(lam.real[i], 0.0))), mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, jnt)
+
+
+def _dense_efc_J(m, d):
+    import mujoco
+
+    J = np.zeros((d.nefc, m.nv))
+    mujoco.mju_sparse2dense(J, d.efc_J, d.efc_J_rownnz, d.efc_J_rowadr, d.efc_J_colind)
+    return J
+
+
+def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=math.inf):
+    """Return (dt s, ω_max rad/s, element name).  Raises InputError for an unstable ``dt``."""
+    meff = physics.effective_masses()
+    w, name, why = stiffest(model, meff)
+    wj, jname = joint_stiffest(physics.m, physics.d)
+    if wj > w:
+        w, name, why = wj, jname, f"hinge stiffnesses (segment chain), ω = {wj:.4g} rad/s"
+    auto = min(h_max, ACCURATE / w if w > 0 else h_max, shortest / 200.0, jump_step(model, meff))
+    if dt is None:
+        return auto, w, name
+    if not (np.isfinite(dt) and dt > 0):
+        raise InputError(f"dt {dt!r} is out of range: accepted dt > 0 s")
+    limit = STABLE[integrator.upper()]
+    if w * dt > limit:
+        raise InputError(
+            f"dt {dt:g} s is unstable for element '{name}' ({why}): h·ω_max = {w * dt:.3g} > {limit} "
+            f"({integrator} stability bound); use dt <= {limit / w:.3g} s (accurate: {auto:.3g} s)")
+    return float(dt), w, name

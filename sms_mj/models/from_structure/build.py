@@ -1,0 +1,86 @@
+"""The MjSpec builder of a structure's body tree: bodies, hinges, slides, sites, inertias,
+visual geoms and the loop-closure equalities (see :mod:`sms_mj.models.from_structure`)."""
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from sms_mj.engine.native import NUSER_TENDON
+from sms_mj.models.base import CAPSULE, HINGE, SLIDE, SPHERE, inertial, visual_geom
+
+
+def builder(s, mb_info, tree, seat_node):
+    """``build(spec, model)`` that adds the tree of structure ``s`` to an MjSpec."""
+    nodes, X = s.node_names, s.X
+    deck, mass_at, total_mass, axial = mb_info.deck, mb_info.mass_at, mb_info.total_mass, mb_info.axial
+    bodies, closures, owner, rot, mass_body, slides = (tree.bodies, tree.closures, tree.owner, tree.rot,
+                                                      tree.mass_body, tree.slides)
+    scale = float(np.max(np.abs(X))) or 1.0
+
+    def body_inertial(body, pts, j_rot=0.0):
+        """Point masses [(kg, position rel. to the body origin)] plus a rotary inertia j_rot."""
+        mt = sum(m for m, _ in pts)
+        if mt <= 0:
+            inertial(body, 1e-6 * total_mass, inertia=[max(j_rot, 1e-12)] * 3)
+            return
+        com = sum(m * p for m, p in pts) / mt
+        iyy = sum(m * float(np.sum((p - com) ** 2)) for m, p in pts) + j_rot
+        inertial(body, mt, pos=[com[0], 0.0, com[1]], inertia=[max(iyy, 1e-6 * mt)] * 3)
+
+    def build(spec, model):
+        world = spec.worldbody
+        made = {None: world}
+        origin = {None: np.zeros(2)}
+        for i in deck:
+            world.add_site(name=nodes[i], pos=[X[i, 0], 0.0, X[i, 1]])
+        for bd in bodies:
+            nm, par = bd["name"], bd["parent"]
+            pb = made[par]
+            o = bd["origin"]
+            rel = o - origin[par]
+            body = pb.add_body(name=nm, pos=[rel[0], 0.0, rel[1]])
+            if bd["stiffness"] is not None:
+                body.add_joint(name=f"hinge_{nm}", type=HINGE, axis=[0, -1, 0], stiffness=float(bd["stiffness"]))
+            d = bd["tip"] - o
+            if nm == axial[0]:  # the loop's axial give, along the segment (it turns with the hinge)
+                u = d / np.linalg.norm(d)
+                body.add_joint(name=f"axial_{nm}", type=SLIDE, axis=[u[0], 0.0, u[1]], stiffness=axial[1])
+            pts = [(mass_at[j], X[j] - o) for j, bb in mass_body.items() if bb == nm and mass_at.get(j, 0.0) > 0]
+            body_inertial(body, pts, bd.get("j_rot", 0.0))
+            visual_geom(body, CAPSULE, [0.004 * scale], fromto=[0, 0, 0, d[0], 0, d[1]])
+            end = bd["end"]
+            if end is not None and owner.get(end) == nm:
+                body.add_site(name=nodes[end], pos=[d[0], 0.0, d[1]])
+                if nodes[end] == seat_node:
+                    visual_geom(body, SPHERE, [0.01 * scale], pos=[d[0], 0, d[1]], rgba=(0.8, 0.3, 0.3, 1))
+            body.add_site(name=f"{nm}_end", pos=[d[0], 0.0, d[1]])
+            made[nm] = body
+            origin[nm] = o
+        for i, axis in slides:
+            body = world.add_body(name=f"rail_{nodes[i]}", pos=[X[i, 0], 0.0, X[i, 1]])
+            body.add_joint(name=f"slide_{nodes[i]}", type=SLIDE, axis=axis)
+            inertial(body, max(mass_at.get(i, 0.0), 1e-6 * total_mass))
+            body.add_site(name=nodes[i], pos=[0.0, 0.0, 0.0])
+            visual_geom(body, SPHERE, [0.02 * scale], pos=[0, 0, 0], rgba=(0.8, 0.3, 0.3, 1))
+        for kind, nm, a, b in closures:
+            if kind == "tendon":
+                t = spec.add_tendon(name=f"link_{nm}")
+                t.wrap_site(nodes[a])
+                t.wrap_site(nodes[b])
+                t.userdata = [0.0] * NUSER_TENDON  # law 0: no passive force, a pure constraint
+                eq = spec.add_equality(name=f"closure_{nm}", type=mujoco.mjtEq.mjEQ_TENDON, name1=f"link_{nm}",
+                                       objtype=mujoco.mjtObj.mjOBJ_TENDON)
+                eq.data[0:5] = [0.0, 0.0, 0.0, 0.0, 0.0]  # length stays at its reference (the link's length)
+                continue
+            other = rot[b][0] if kind == "weld" else owner[b]
+            o_b = X[b] - origin[nm]
+            typ = mujoco.mjtEq.mjEQ_CONNECT if kind == "connect" else mujoco.mjtEq.mjEQ_WELD
+            eq = spec.add_equality(name=f"closure_{nm}", type=typ, name1=nm,
+                                   name2=other if other is not None else "world", objtype=mujoco.mjtObj.mjOBJ_BODY)
+            eq.data[:] = 0.0  # weld: relative pose from the reference configuration (qpos0)
+            if kind == "connect":
+                eq.data[0:3] = [o_b[0], 0.0, o_b[1]]
+            else:
+                eq.data[10] = 1.0  # torquescale
+
+    return build

@@ -1,0 +1,106 @@
+"""Members of a structure for the MuJoCo compiler: which elements are rigid links and beams
+(bodies), which are tendons with a native law, and the point masses at each node.
+
+See :mod:`sms_mj.models.from_structure` for the mapping and its assumptions.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sms_mj.errors import InputError
+from sms_mj.models.base import Element
+
+LAWS = {"spring": "linear_spring", "spring-bottoming": "bottoming_spring", "spring-legacy": "legacy_bottoming",
+        "gas-spring": "gas_spring", "damper": "damper", "damper-linear": "damper"}
+LINKS = ("bar", "bar-linear")
+BEAMS = ("beam", "beam-linear", "beam-corotational")
+LAW_KEYS = {
+    "linear_spring": ("k", "L0"),
+    "bottoming_spring": ("k0", "L0", "L_min", "L_max", "delta_min", "delta_max", "k_min", "k_max"),
+    "legacy_bottoming": ("k0", "L0", "L_min", "L_max", "factor"),
+    "gas_spring": ("p0", "A0", "stroke", "gamma", "delta", "k_stop", "L_pr", "L_br", "delta_stop", "k_series", "L_series"),
+    "damper": ("c",),
+}
+
+
+@dataclass(frozen=True)
+class Members:
+    """What the compiler makes of a structure's elements.
+
+    members: rigid links and beam elements, dicts (name, a, b node indices, beam, m kg,
+    half: half the element's bending compliance ℓ/(2·f·EI) in 1/(N·m), 0 for a rigid member,
+    ell m); tendons: :class:`~sms_mj.models.base.Element` (native laws); deck: indices of the
+    nodes with u and v fixed; mass_at: {node index: kg} (point masses, half of each element
+    mass, the beams' lumped ρAℓ/2); total_mass kg; axial: (element name or None, k N/m)."""
+
+    members: list
+    tendons: list
+    deck: set
+    mass_at: dict
+    total_mass: float
+    axial: tuple
+
+
+def read_members(s, seat_node) -> Members:
+    """The :class:`Members` of structure ``s``; InputError (naming the file, element or node)
+    for what the compiler cannot represent."""
+    where = s.path
+    nodes = s.node_names
+    if seat_node not in nodes:
+        raise InputError(f"{where}: seat node {seat_node!r} is not a node ({', '.join(nodes)})")
+    deck = {i for i in range(len(nodes)) if s.fixed[i, 0] and s.fixed[i, 1]}
+    if not deck:
+        raise InputError(f"{where}: no deck node (a node with u and v fixed)")
+    X = s.X
+    rigid = set((s.seat or {}).get("rigid", []))
+    hinge_factor = float((s.seat or {}).get("hinge_factor", 1.0))
+    axial = ((s.seat or {}).get("axial_element"), float((s.seat or {}).get("axial_k", 0.0)))
+    if axial[0] is not None and axial[0] in rigid:
+        raise InputError(f"{where}: [seat] axial_element {axial[0]!r} is a rigid beam")
+    members, tendons = [], []  # members: dict(name, a, b, kind 'bar'|'beam', m, half)
+    for g in s.groups:
+        for k, nm in enumerate(g.names):
+            a, b = (int(x) for x in g.nodes[k])
+            ell = float(np.linalg.norm(X[b] - X[a]))
+            rho = float(g.params.get("rho", np.zeros(len(g.names)))[k])
+            if g.type in LINKS or g.type in BEAMS:
+                beam = g.type in BEAMS
+                half = (0.0 if (not beam or nm in rigid) else
+                        ell / (2.0 * hinge_factor * float(g.params["E"][k] * g.params["I"][k])))
+                members.append({"name": nm, "a": a, "b": b, "beam": beam, "m": rho * float(g.params["A"][k]) * ell,
+                                "half": half, "ell": ell})
+            elif g.type in LAWS:
+                law = LAWS[g.type]
+                p = {key: float(g.params[key][k]) for key in LAW_KEYS[law]}
+                tendons.append(Element(nm, law, p, nodes[a], nodes[b]))
+            else:
+                raise InputError(f"{where}: element {nm!r} of type {g.type!r} has no MuJoCo counterpart yet "
+                                 f"(links: {', '.join(LINKS + BEAMS)}; tendons: {', '.join(LAWS)})")
+    unknown = rigid - {mb["name"] for mb in members if mb["beam"]}
+    if unknown:
+        raise InputError(f"{where}: [seat] rigid names {sorted(unknown)[0]!r}, which is not a beam element")
+    for i in range(len(nodes)):
+        if s.fixed[i, 2] and i not in deck and any(i in (mb["a"], mb["b"]) for mb in members):
+            raise InputError(f"{where}: node {nodes[i]!r} fixes its rotation away from the deck; the compiler "
+                             "clamps rotations only at deck nodes")
+    if np.any(s.loads[:, 2] != 0):
+        raise InputError(f"{where}: moment loads are not supported by the MuJoCo compiler yet")
+    mass_at = {}
+    for j, m in zip(s.masses["node"], s.masses["m"]):
+        mass_at[int(j)] = mass_at.get(int(j), 0.0) + float(m)
+    for g in s.groups:
+        if "mass" in g.params and g.type in LAWS:
+            for k in range(len(g.names)):
+                for j in g.nodes[k]:
+                    mass_at[int(j)] = mass_at.get(int(j), 0.0) + 0.5 * float(g.params["mass"][k])
+    total_mass = float(sum(mass_at.values()) + sum(mb["m"] for mb in members)) or 1.0
+
+    # beams' lumped masses (the FEM's): ρAℓ/2 at each end node
+    for mb in members:
+        if mb["beam"] and mb["m"] > 0:
+            for j in (mb["a"], mb["b"]):
+                mass_at[j] = mass_at.get(j, 0.0) + 0.5 * mb["m"]
+
+    return Members(members, tendons, deck, mass_at, total_mass, axial)

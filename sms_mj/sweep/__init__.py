@@ -1,0 +1,53 @@
+"""Monte Carlo sweeps over seat settings, sea states and seeds.
+
+Sweep file, schema ``sms-mj-sweep/1`` (TOML)::
+
+    schema = "sms-mj-sweep/1"
+    model = "sdof"              # a registered model (sms_mj.models.MODELS) or a library seat
+                                # (sms-mj seats: "seatA-gas", ...; params setting_pct, occupant_kg)
+    duration_s = 120.0          # sea time simulated per run, s
+    seed = 1                    # master seed
+    design = "grid"             # "grid": every combination; "random": `samples` draws
+    samples = 10                # random design only
+    repeats = 1                 # seeds per design point
+    [params]                    # model parameters: a list = grid axis, {min, max} = random range
+    fn_hz = [1.0, 2.0]
+    [sea]                       # craft, speed_kn, hs_m, tp_s, p_slam: values or lists (grid axes)
+    craft = "frisc"
+    speed_kn = [30.0, 35.0]
+    hs_m = 1.0
+    [exposure]                  # ISO 2631-5 / EU scenario (defaults: the case study)
+    age = 24
+    sex = "male"
+
+Each run has its own seed from ``numpy.random.SeedSequence(seed).spawn`` in design order, so
+its results do not depend on the number of workers or the scheduler.  A run simulates the
+seat through its impact sequence (:mod:`sms_mj.waves.seastate`) one window at a time —
+impacts closer than the settling time share a window — and checks at each window's end that
+the seat has settled (relative speed < 1 cm/s and spring within 1 mm of its static length);
+a window that has not settled is extended (up to 4 s more, in the same run, which stops at
+the first settled check after the window's end) and flagged if it still moves.
+Per impact: peak seat and deck accelerations, transmissibility, DRI, extreme spring length,
+bottoming events, the settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk
+on the whole seat record (zero between windows, where the deck is at rest).
+
+A deck record can drive the sweep instead (``[sea] record = "deck.csv"`` or ``.parquet``,
+``units``, ``mode = "replay"`` or ``"bootstrap"``): replay runs the record as it is; the
+block bootstrap cuts it into impact cycles (midpoint to midpoint between the impacts found by
+:func:`sms_mj.waves.impacts.segment`) and draws cycles with replacement, seeded per run,
+until ``duration_s`` is filled, so that impacts are never cut.
+
+Results stream to ``OUT/runs/run-NNNNN.parquet`` (impact rows) and ``run-NNNNN.json`` (run row),
+each written to a temporary name and renamed: a run is done when its JSON exists, so a
+killed sweep restarted with the same command runs only the missing ones.  At the end the
+rows are gathered into ``impacts.parquet`` and ``runs.parquet`` and summarised.
+"""
+from sms_mj.sweep.execute import SerialExecutor, execute, run_sweep, write_run
+from sms_mj.sweep.results import gather, recommend, table
+from sms_mj.sweep.run import EXTEND_S, POST_S, PRE_S, _windows, rerun_impact, run_one
+from sms_mj.sweep.sources import RecordSource, SeaStateSource, deck_source
+from sms_mj.sweep.spec import DEFAULT_SWEEP, SCHEMA, SEA_KEYS, SEAT_PARAMS, TOP, build_model, load, parse
+
+__all__ = ["SCHEMA", "DEFAULT_SWEEP", "TOP", "SEA_KEYS", "SEAT_PARAMS", "PRE_S", "POST_S", "EXTEND_S", "_windows", "load", "parse",
+           "build_model", "run_one", "run_sweep", "rerun_impact", "recommend", "table", "deck_source",
+           "SeaStateSource", "RecordSource", "execute", "SerialExecutor", "gather", "write_run"]

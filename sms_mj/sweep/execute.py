@@ -1,0 +1,125 @@
+"""Running a sweep's missing runs on any :class:`concurrent.futures.Executor`: in this
+process (workers = 1), a process pool, or a Dask cluster (``client.get_executor()``).
+
+One loop for all three: at most ``2 × workers`` runs are in flight, each run writes its own
+rows (:func:`write_run`), and a run is done when its JSON exists, so a killed sweep restarted
+with the same command runs only the missing ones.  Results do not depend on the executor:
+each run carries its own seed (:mod:`sms_mj.sweep.spec`).
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
+from contextlib import contextmanager
+from pathlib import Path
+
+from sms_mj.io import atomic_write
+from sms_mj.sweep.results import gather
+from sms_mj.sweep.run import run_one
+
+
+class SerialExecutor(Executor):
+    """Runs each call in this process when it is submitted."""
+
+    def submit(self, fn, /, *args, **kwargs):
+        f = Future()
+        try:
+            f.set_result(fn(*args, **kwargs))
+        except BaseException as e:  # handed to the caller through the future, as a pool would
+            f.set_exception(e)
+        return f
+
+
+def write_run(out, rows, run_row):
+    """Write one run's impact rows (``runs/run-NNNNN.parquet``) and then its run row
+    (``runs/run-NNNNN.json``, the marker that the run is done), each atomically."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    d = Path(out) / "runs"
+    name = f"run-{run_row['run']:05d}"
+    table = pa.Table.from_pylist(rows) if rows else pa.table({"run": pa.array([], pa.int64())})
+    atomic_write(d / f"{name}.parquet", lambda p: pq.write_table(table, p))
+    row = json.dumps({k: v for k, v in run_row.items() if k != "wall_s"}, sort_keys=True)
+    atomic_write(d / f"{name}.json", lambda p: p.write_text(row))
+
+
+def _worker(spec, run, out):
+    rows, run_row = run_one(spec, run)
+    write_run(out, rows, run_row)
+    return run_row["run"], len(rows), run_row["wall_s"]
+
+
+def done_runs(out):
+    """Run numbers whose results are complete in ``out``."""
+    d = Path(out) / "runs"
+    return {int(p.stem.split("-")[1]) for p in d.glob("run-*.json")} if d.exists() else set()
+
+
+@contextmanager
+def executor_for(*, workers=None, scheduler=None):
+    """The executor for a sweep: Dask's at ``scheduler``, else a process pool of ``workers``
+    (default: all cores), else (workers = 1) this process."""
+    if scheduler:
+        from distributed import Client
+
+        with Client(scheduler) as client:
+            yield client.get_executor(pure=False), len(client.scheduler_info().get("workers", {})) or 1
+        return
+    workers = workers or os.cpu_count() or 1
+    if workers == 1:
+        yield SerialExecutor(), 1
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=workers) as ex:
+        yield ex, workers
+
+
+def execute(spec, out, todo, executor, *, in_flight, progress=None):
+    """Run ``todo`` (runs of ``spec``) on ``executor`` with at most ``in_flight`` at once;
+    ``progress(impacts)`` is called as each run finishes.  Returns the impacts simulated."""
+    pending, queue, n_imp = set(), list(todo), 0
+    while queue or pending:
+        while queue and len(pending) < in_flight:
+            pending.add(executor.submit(_worker, spec, queue.pop(0), str(out)))
+        finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+        for f in finished:
+            _, n, _ = f.result()
+            n_imp += n
+            if progress is not None:
+                progress(n)
+    return n_imp
+
+
+def run_sweep(spec, out, *, workers=None, scheduler=None, progress=True):
+    """Run the missing runs of ``spec`` into directory ``out``; returns the summary dict."""
+    out = Path(out)
+    done = done_runs(out)
+    todo = [r for r in spec["runs"] if r["run"] not in done]
+    t0 = time.perf_counter()
+    n_imp = 0
+    if todo:
+        with _progress(len(todo), enabled=progress and sys.stderr.isatty()) as bar, \
+                executor_for(workers=workers, scheduler=scheduler) as (ex, n_workers):
+            n_imp = execute(spec, out, todo, ex, in_flight=2 * n_workers if n_workers > 1 else 1, progress=bar)
+    wall = time.perf_counter() - t0
+    return gather(spec, out, wall, len(todo), n_imp)
+
+
+@contextmanager
+def _progress(total, *, enabled):
+    """A tqdm bar over runs, with the impacts and impacts/s beside it; ``bar(impacts)``."""
+    from tqdm import tqdm
+
+    t0, imp = time.perf_counter(), [0]
+    with tqdm(total=total, unit="run", disable=not enabled, file=sys.stderr, dynamic_ncols=True) as bar:
+        def step(n):
+            imp[0] += n
+            el = time.perf_counter() - t0
+            bar.set_postfix_str(f"{imp[0]} impacts, {imp[0] / el if el > 0 else 0.0:.1f} impacts/s", refresh=False)
+            bar.update(1)
+        yield step

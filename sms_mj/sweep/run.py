@@ -1,0 +1,145 @@
+"""One sweep run: the seat through its deck source one impact window at a time.
+
+Impacts closer than the settling time share a window.  At each window's end the seat must
+have settled (relative speed < 1 cm/s and spring within 1 mm of its static length); a window
+that has not is extended (up to 4 s more, in the same simulation, which stops at the first
+settled check after the window's end) and flagged if it still moves.  Per impact: peak seat
+and deck accelerations, transmissibility, DRI, extreme spring length, bottoming events, the
+settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk on the whole seat record
+(zero between windows, where the deck is at rest).
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from sms_mj import G
+from sms_mj.sweep.sources import deck_source
+from sms_mj.sweep.spec import build_model
+
+PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
+
+
+def _windows(times, durations, ffs, duration_s):
+    """Group impacts into simulation windows: [start, end] s and the impact indices in each."""
+    out = []
+    for i, (t0, d, ff) in enumerate(zip(times, durations, ffs)):
+        start, end = t0 - ff - PRE_S, t0 + d + POST_S
+        if out and start <= out[-1][1]:
+            out[-1][1] = max(out[-1][1], end)
+            out[-1][2].append(i)
+        else:
+            out.append([max(start, 0.0), end, [i]])
+    for w in out:
+        w[1] = min(w[1], duration_s)
+    return out
+
+
+def run_one(spec, run):
+    """Simulate one run; returns (impact rows list, run row dict)."""
+    from sms_mj.engine.deck import DeckExcitation
+    from sms_mj.injury import dri as dri_mod
+    from sms_mj.injury.iso2631_5 import Exposure
+    from sms_mj.injury.records import SeatRecord
+    from sms_mj.api import metrics
+    from sms_mj.engine.simulate import simulate
+
+    t_run = time.perf_counter()
+    sea = run["sea"]
+    source = deck_source(spec, run)
+    times, durs, ffs, st = source.times, source.durations, source.free_fall, source.stats
+    model, spring = build_model(spec["model"], run["params"])
+    fs = 1000.0
+    duration = source.duration_s
+    full_t = np.arange(0.0, duration, 1.0 / fs)
+    seat_az = np.zeros_like(full_t)
+    rows = []
+    simulated = 0.0
+    static_len = _rest_length(model, spring)
+    sensor = f"{spring}_length"
+
+    def settled(v, L):
+        """At rest: seat speed relative to the deck < 1 cm/s and spring within 1 mm of its rest length."""
+        return float(np.abs(v).max()) < 0.01 and abs(float(L) - static_len) < 1e-3
+
+    def settled_now(ph, row):
+        return settled(ph.sensor("seat_vel", row), ph.sensor(sensor, row)[0])
+
+    for w0, w1, idx in _windows(times, durs, ffs, duration):
+        # one run per window, long enough for the extensions; it stops at the first settled
+        # check after the window's nominal end (no window is simulated twice)
+        t = np.arange(w0, min(w1 + 4.0 * EXTEND_S, duration), 1.0 / fs)
+        az = source.signal(t, idx)
+        res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False,
+                       stop=settled_now, stop_after=max(0.0, min(w1, duration) - w0))
+        L = res.lengths[:, res.element_names.index(spring)]
+        at_rest = settled(res.seat_rel_vel[-1], L[-1])
+        simulated += float(res.t[-1])
+        seat = res.seat_acc[:, 2]
+        deck = res.deck["az"]
+        tt = res.t + t[0]
+        k0 = int(round(t[0] * fs))
+        seg = np.interp(np.arange(k0, min(k0 + int((tt[-1] - t[0]) * fs) + 1, len(full_t))) / fs, tt, seat)
+        seat_az[k0:k0 + len(seg)] = seg
+        bounds = [t[0]] + [0.5 * (times[a] + times[b]) for a, b in zip(idx[:-1], idx[1:])] + [tt[-1] + 1e-9]
+        dri_t = dri_mod.dri_history(seat, res.dt)
+        for n, i in enumerate(idx):
+            m = (tt >= bounds[n]) & (tt < bounds[n + 1])
+            ps, pd = float(seat[m].max()), float(deck[m].max())
+            rows.append({"run": run["run"], "impact": int(i), "t_s": float(times[i]),
+                         "deck_peak_g": pd / G, "duration_ms": float(durs[i] * 1000),
+                         "seat_peak_g": ps / G, "transmissibility": ps / pd if pd > 0 else float("nan"),
+                         "dri": float(max(dri_t[m].max(), 0.0)),
+                         "min_spring_length_m": float(L[m].min()), "max_spring_length_m": float(L[m].max()),
+                         "bottoming_events": int(sum(1 for e in res.events if e["kind"] == "hard" and e["end"] == "short"
+                                                     and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
+                         "settled": at_rest})
+    run_row = {"run": run["run"], "seed": run["seed"], "repeat": run["repeat"], **{f"param_{k}": v for k, v in run["params"].items()},
+               **{f"sea_{k}": v for k, v in sea.items() if v is not None and k != "units"}, "impacts": len(rows),
+               "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
+               "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
+               "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
+               "unsettled_windows": sum(not r["settled"] for r in rows), "simulated_s": simulated,
+               "dt_s": float(res.dt) if rows else None}
+    if rows:
+        rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
+        m = metrics(rec, exposure=Exposure(**spec["exposure"]), windows=[(0, len(full_t))]).to_dict()
+        i1, i5 = m["iso2631_1"], m["iso2631_5"]
+        run_row.update({"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "Sed_MPa": i5["Sed_MPa"],
+                        "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]})
+    run_row["wall_s"] = time.perf_counter() - t_run
+    return rows, run_row
+
+
+def _rest_length(model, spring):
+    """Length (m) of element ``spring`` in the model's unloaded static equilibrium."""
+    import mujoco
+
+    from sms_mj.engine.simulate import _cached_static
+
+    m = model.compile()
+    d = mujoco.MjData(m)
+    d.qpos[:] = _cached_static(model)
+    mujoco.mj_forward(m, d)
+    return float(d.ten_length[m.tendon(spring).id])
+
+
+def rerun_impact(spec, run_id, impact, path):
+    """Simulate impact ``impact`` of run ``run_id`` alone, from the run's own deck source (a
+    sea state or a record), with every body recorded, and write its rerun recording to
+    ``path``.  Returns the path as a string."""
+    from sms_mj.engine.deck import DeckExcitation
+    from sms_mj.engine.simulate import simulate
+    from sms_mj.recording import write_recording
+
+    run = spec["runs"][run_id]
+    source = deck_source(spec, run)
+    t_i, d_i, ff = source.times[impact], source.durations[impact], source.free_fall[impact]
+    t = np.arange(max(t_i - ff - PRE_S, 0.0), t_i + d_i + POST_S, 1e-3)
+    az = source.signal(t, [impact])
+    model, _ = build_model(spec["model"], run["params"])
+    res = simulate(model, DeckExcitation(az=az, t=t - t[0], label=f"run {run_id} impact {impact}"),
+                   duration=float(t[-1] - t[0]))
+    write_recording(res, path)
+    return str(path)

@@ -1,0 +1,108 @@
+"""Deck sources of a sweep run: one object per kind of sea, used by the runs and the reruns
+alike.
+
+* :class:`SeaStateSource`: a seeded synthetic sea state (:mod:`sms_mj.waves.seastate`); each
+  impact is a composite pulse; a window's signal holds only the window's impacts.
+* :class:`RecordSource`: a deck record (CSV/Parquet) replayed as it is, or block-bootstrapped
+  (``mode = "bootstrap"``): cut into impact cycles (midpoint to midpoint between the impacts
+  found by :func:`sms_mj.waves.impacts.segment`) and drawn with replacement, seeded per run,
+  until ``duration_s`` is filled, so that impacts are never cut.  The record carries its own
+  free fall: 0.7 s of it is taken into each impact's window.
+
+Every source has ``times``, ``durations``, ``free_fall`` (s, shape (n_impacts,)), ``stats``
+({impact_rate_per_min, a1_10_g}), ``duration_s`` and ``signal(t, idx)``: the deck's
+vertical acceleration (m/s², shape of ``t``) for the window holding impacts ``idx``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sms_mj.errors import InputError
+
+RECORD_FREE_FALL_S = 0.7
+
+
+@dataclass(frozen=True)
+class SeaStateSource:
+    """Impacts of a synthetic sea state (arrays: s, m/s², s)."""
+
+    times: np.ndarray
+    peaks: np.ndarray
+    durations: np.ndarray
+    free_fall: list
+    stats: dict
+    duration_s: float
+
+    def signal(self, t, idx):
+        from sms_mj.waves import seastate
+
+        return seastate.pulse_train(t, self.times[idx], self.peaks[idx], self.durations[idx])
+
+
+@dataclass(frozen=True)
+class RecordSource:
+    """A deck record (t from 0, s; az m/s²) and the impacts found in it."""
+
+    t: np.ndarray
+    az: np.ndarray
+    times: np.ndarray
+    durations: np.ndarray
+    free_fall: list
+    stats: dict
+    duration_s: float
+
+    def signal(self, t, idx):
+        return np.interp(t, self.t, self.az, left=0.0, right=0.0)
+
+
+def deck_source(spec, run):
+    """The deck source of one run of a parsed sweep (``spec["runs"][i]``)."""
+    sea = run["sea"]
+    if "record" not in sea:
+        return _sea_state(spec, run, sea)
+    return _record(spec, run, sea)
+
+
+def _sea_state(spec, run, sea):
+    from sms_mj.waves import seastate
+    from sms_mj.waves.pulses import composite_pulse
+
+    craft = seastate.CRAFTS[sea["craft"]]
+    times, peaks, durs, st = seastate.impact_sequence(
+        craft, speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"], duration_s=spec["duration_s"],
+        seed=run["seed"], p_slam=sea["p_slam"])
+    ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
+    return SeaStateSource(times, peaks, durs, ffs, st, spec["duration_s"])
+
+
+def _record(spec, run, sea):
+    from sms_mj.injury.records import read_seat_record
+    from sms_mj.waves import impacts as wi
+
+    rec = read_seat_record(sea["record"], units=sea["units"])
+    t0, az0 = rec.t - rec.t[0], rec.get("az")
+    if sea["mode"] == "bootstrap":
+        found = wi.segment(t0, az0)
+        if len(found) < 2:
+            raise InputError(f"{sea['record']}: the bootstrap needs at least two impacts in the record")
+        mids = [0.0] + [0.5 * (a["t_end"] + b["t_start"]) for a, b in zip(found[:-1], found[1:])] + [float(t0[-1])]
+        cycles = [(mids[i], mids[i + 1]) for i in range(len(found))]
+        rng = np.random.default_rng(run["seed"])
+        pieces, total = [], 0.0
+        while total < spec["duration_s"]:
+            a, b = cycles[int(rng.integers(len(cycles)))]
+            m = (t0 >= a) & (t0 < b)
+            pieces.append(az0[m])
+            total += m.sum() * rec.dt
+        az0 = np.concatenate(pieces)
+        t0 = np.arange(len(az0)) * rec.dt
+    found = wi.segment(t0, az0)
+    times = np.array([f["t_start"] for f in found])
+    durs = np.array([f["t_end"] - f["t_start"] for f in found])
+    peaks = np.array([f["peak_g"] for f in found])
+    dur = float(t0[-1])
+    top = np.sort(peaks)[::-1][: max(1, len(peaks) // 10)] if len(peaks) else np.zeros(1)
+    st = {"impact_rate_per_min": 60 * len(found) / dur, "a1_10_g": float(top.mean())}
+    return RecordSource(t0, az0, times, durs, [RECORD_FREE_FALL_S] * len(found), st, dur)

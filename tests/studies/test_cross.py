@@ -1,0 +1,72 @@
+"""MuJoCo ⇄ FEM cross-check and the chapter-5 case study (reduced in CI; SMS_MJ_FULL=1 runs
+the whole cross suite)."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+from sms_mj.studies import case_study, cross
+
+from sms_mj import seats
+from tests.conftest import FULL
+
+
+@pytest.mark.parametrize("seat, case, stops", [
+    ("seatA-gas", ("half-sine 5 g 250 ms", {"kind": "half-sine", "peak_g": 5, "duration_ms": 250}), True),
+    ("seatA-coil", ("half-sine 8 g 100 ms", {"kind": "half-sine", "peak_g": 8, "duration_ms": 100}), True),
+    ("seatE", ("half-sine 4 g 300 ms", {"kind": "half-sine", "peak_g": 4, "duration_ms": 300}), True),
+    # the leaf-spring chain (rigid finite elements vs co-rotational beams), large deflection
+    ("seatC", ("half-sine 5 g 250 ms", {"kind": "half-sine", "peak_g": 5, "duration_ms": 250}), False),
+    # clamped-clamped leaves, welded loop, ~215 mm of leaf deflection (n = 24 per leaf)
+    ("seatB", ("half-sine 7 g 150 ms", {"kind": "half-sine", "peak_g": 7, "duration_ms": 150}), False),
+])
+def test_mujoco_and_fem_agree(seat, case, stops):
+    r = cross.compare(seat, *case)
+    assert r["passed"], r["checks"]
+    assert r["bottoming_events_equal"]
+    if stops:  # the case reaches the stops: it tests the laws, not just the linkage
+        assert r["mujoco"]["bottoming_events"] > 0
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not FULL, reason="full cross suite: SMS_MJ_FULL=1")
+def test_full_cross_suite_cli():
+    r = subprocess.run([sys.executable, "-m", "sms_mj.cli", "validate", "--suite", "cross", "--json"],
+                       capture_output=True, text=True)
+    out = json.loads(r.stdout)
+    assert r.returncode == 0 and out["passed"] and len(out["cases"]) == 9 * len(seats.SEATS)
+
+
+def test_cross_cli_rejects_unknown_seat():
+    r = subprocess.run([sys.executable, "-m", "sms_mj.cli", "validate", "--suite", "cross", "--seat", "nope"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "--seat 'nope'" in r.stderr
+
+
+@pytest.fixture(scope="module")
+def study():
+    return case_study.run(settings=(0, 75, 150))
+
+
+def test_case_study_trends_of_the_thesis_hold(study):
+    rows = {(r["spring"], r["setting_pct"]): r for r in study["rows"]}
+    g0, g150, coil = rows[("gas", 0)], rows[("gas", 150)], rows[("coil", None)]
+    # gas spring: worst at 0 %, improving with pressure (tables 5.5, 5.8)
+    assert all(a["peak_vertical_g"] > b["peak_vertical_g"] for a, b in zip(g0["impacts"], g150["impacts"]))
+    assert g0["R"] > rows[("gas", 75)]["R"] > g150["R"]
+    assert g0["P_male_pct"] >= g150["P_male_pct"] and g0["P_female_pct"] >= g150["P_male_pct"]
+    # coil spring amplifies the deck peaks (table 5.6: TF > 1) and bottoms
+    assert coil["impacts"][0]["transmissibility"] > 1.5 and coil["min_spring_length_m"] < 0.233
+    # the modified method's female probability is at least the male one (table 5.8)
+    assert all(r["P_female_pct"] >= r["P_male_pct"] for r in study["rows"])
+    # the thesis' values travel with every row
+    assert g0["thesis"]["peak_vertical_g"] == [13.69, 6.58, 9.28]
+    assert len(g0["impacts"]) == 3
+
+
+def test_case_study_rejects_occupant_out_of_range(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "sms_mj.cli", "case-study", "--occupant-kg", "20", "--out",
+                        str(tmp_path / "o")], capture_output=True, text=True)
+    assert r.returncode == 2 and "'occupant_kg': 20 kg is outside the accepted range 30–200 kg" in r.stderr
+    assert not (tmp_path / "o").exists()

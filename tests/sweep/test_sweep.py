@@ -1,0 +1,191 @@
+"""Sweeps: reproducible whatever the workers or scheduler, resumable after a kill, windowed
+simulation equal to one continuous run, bad sweep files refused."""
+import json
+import re
+import subprocess
+import sys
+import time
+
+import pyarrow.parquet as pq
+import pytest
+
+from sms_mj import G, sweep
+from sms_mj.cli import main
+from sms_mj.engine.deck import DeckExcitation
+from sms_mj.models import build
+from sms_mj.engine.simulate import simulate
+from sms_mj.waves import seastate
+
+SWEEP = '''schema = "sms-mj-sweep/1"
+model = "sdof"
+duration_s = {dur}
+seed = 5
+repeats = {rep}
+[params]
+fn_hz = [1.5, 2.5]
+[sea]
+speed_kn = 35.0
+hs_m = 1.0
+'''
+
+
+def write(tmp_path, dur=20.0, rep=1, name="s.toml"):
+    p = tmp_path / name
+    p.write_text(SWEEP.format(dur=dur, rep=rep))
+    return p
+
+
+def tables(out):
+    return pq.read_table(out / "impacts.parquet"), pq.read_table(out / "runs.parquet")
+
+
+def test_same_results_for_any_worker_count_and_dask(tmp_path, capsys):
+    f = write(tmp_path)
+    assert main(["sweep", str(f), "--out", str(tmp_path / "w1"), "--workers", "1", "--json"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert {"runs", "impacts", "wall_s", "impacts_per_s"} <= set(s) and s["runs"] == 2 and s["impacts"] > 0
+    assert main(["sweep", str(f), "--out", str(tmp_path / "w2"), "--workers", "2", "--json"]) == 0
+    from distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        assert main(["sweep", str(f), "--out", str(tmp_path / "dk"), "--scheduler", cluster.scheduler_address,
+                     "--json"]) == 0
+    capsys.readouterr()
+    a = tables(tmp_path / "w1")
+    for other in ("w2", "dk"):
+        b = tables(tmp_path / other)
+        assert a[0].equals(b[0]) and a[1].equals(b[1])
+
+
+def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
+    f = write(tmp_path, dur=15.0, rep=3)  # 6 runs
+    out = tmp_path / "o"
+    cmd = [sys.executable, "-m", "sms_mj.cli", "sweep", str(f), "--out", str(out), "--workers", "1", "--json"]
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list((out / "runs").glob("run-*.json")) if (out / "runs").exists() else []) < 2:
+        time.sleep(0.05)
+    p.kill()
+    p.wait()
+    done_before = len(list((out / "runs").glob("run-*.json")))
+    assert 2 <= done_before < 6
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.loads(r.stdout)
+    assert s["runs"] == 6 and s["runs_this_call"] == 6 - done_before
+    imp, runs = tables(out)
+    assert sorted(runs.column("run").to_pylist()) == list(range(6))
+    pairs = list(zip(imp.column("run").to_pylist(), imp.column("impact").to_pylist()))
+    assert len(pairs) == len(set(pairs))
+    ref = tmp_path / "ref"
+    assert main(["sweep", str(f), "--out", str(ref), "--workers", "1", "--json"]) == 0
+    assert tables(ref)[0].equals(imp)
+
+
+def test_windowed_simulation_equals_continuous(tmp_path):
+    """The per-impact seat peaks of the windowed run equal those of one continuous simulation
+    of the whole deck record (the seat settles between windows, so windows are exact)."""
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 20.0, "seed": 9,
+                        "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+    run = spec["runs"][0]
+    rows, _ = sweep.run_one(spec, run)
+    assert rows and all(r["settled"] for r in rows)
+    times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
+                                                     duration_s=20.0, seed=run["seed"])
+    t, az = seastate.deck_record(times, peaks, durs, 20.0)
+    res = simulate(build("sdof", fn_hz=2.0), DeckExcitation(az=az, t=t), duration=20.0, record_bodies=False)
+    for r in rows:
+        m = (res.t > r["t_s"] - 0.2) & (res.t < r["t_s"] + 0.7)
+        assert r["seat_peak_g"] == pytest.approx(res.seat_acc[m, 2].max() / G, rel=2e-3)
+
+
+def test_windows_merge_close_impacts():
+    w = sweep._windows([1.0, 1.5, 10.0], [0.2, 0.2, 0.2], [0.3, 0.3, 0.3], 20.0)
+    assert [x[2] for x in w] == [[0, 1], [2]]
+
+
+@pytest.mark.parametrize("text,match", [
+    ('schema = "sms-mj-sweep/1"\ncolour = 1\n', "key 'colour': unknown key"),
+    ('schema = "x"\n', "key 'schema'"),
+    ('schema = "sms-mj-sweep/1"\nmodel = "chair"\n', "unknown model 'chair'"),
+    ('schema = "sms-mj-sweep/1"\nduration_s = 1.0\n', "duration_s"),
+    ('schema = "sms-mj-sweep/1"\n[params]\nfn_hz = -2.0\n', "fn_hz"),
+    ('schema = "sms-mj-sweep/1"\n[sea]\nwind = 3\n', r"\[sea\], key 'wind'"),
+    ('schema = "sms-mj-sweep/1"\nmodel = "seatA-gas"\n[params]\nfn_hz = 2.0\n', "a library seat takes setting_pct, occupant_kg"),
+    ('schema = "sms-mj-sweep/1"\nmodel = "seatA-gas"\n[params]\nsetting_pct = 300.0\n', "setting_pct.*0–200"),
+])
+def test_bad_sweep_file(tmp_path, capsys, text, match):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    rc = main(["sweep", str(f), "--out", str(tmp_path / "o")])
+    assert rc == 2 and re.search(match, capsys.readouterr().err)
+    assert not (tmp_path / "o").exists()
+
+
+def test_recommend_plots_and_rerun(tmp_path, capsys, monkeypatch):
+    f = write(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert main(["sweep", str(f), "--out", str(tmp_path / "o"), "--workers", "1", "--json", "--rerun"]) == 0
+    s = json.loads(capsys.readouterr().out)
+    assert set(s["plots"]) == {"risk_vs_setting.png", "bottoming_rate.png", "exceedance.png"}
+    (rrd,) = s["reruns"]
+    assert (tmp_path / rrd).stat().st_size > 0
+    assert main(["recommend", str(f), "--out", str(tmp_path / "o"), "--param", "fn_hz", "--json"]) == 0
+    (rec,) = json.loads(capsys.readouterr().out)["recommendations"]
+    runs = pq.read_table(tmp_path / "o" / "runs.parquet").to_pylist()
+    best = min((r for r in runs if r["bottoming_rate"] == 0), key=lambda r: r["R_modified"])
+    assert rec["setting"] == best["param_fn_hz"]
+    assert main(["recommend", str(f), "--out", str(tmp_path / "o"), "--param", "zeta"]) == 2
+    assert "not a swept parameter" in capsys.readouterr().err
+
+
+def test_record_replay_equals_synthetic_and_bootstrap_keeps_impacts(tmp_path):
+    """A sweep replaying the deck record of a synthetic run finds the same impacts and the same
+    seat peaks; the block bootstrap is seeded (same seed, same run) and never cuts an impact."""
+    syn = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4,
+                       "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+    rows_syn, _ = sweep.run_one(syn, syn["runs"][0])
+    times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
+                                                     duration_s=30.0, seed=syn["runs"][0]["seed"])
+    t, az = seastate.deck_record(times, peaks, durs, 30.0)
+    rec = tmp_path / "deck.csv"
+    rec.write_text("t,az\n" + "\n".join(f"{float(a):.6f},{float(b):.10g}" for a, b in zip(t, az)))
+    rep = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4,
+                       "params": {"fn_hz": 2.0}, "sea": {"record": str(rec)}})
+    rows_rep, _ = sweep.run_one(rep, rep["runs"][0])
+    assert len(rows_rep) == len(rows_syn)
+    for a, b in zip(rows_syn, rows_rep):
+        assert b["t_s"] == pytest.approx(a["t_s"], abs=2e-3)
+        assert b["seat_peak_g"] == pytest.approx(a["seat_peak_g"], rel=2e-3)
+    boot = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4, "repeats": 2,
+                        "params": {"fn_hz": 2.0}, "sea": {"record": str(rec), "mode": "bootstrap"}})
+    r0, _ = sweep.run_one(boot, boot["runs"][0])
+    r0b, _ = sweep.run_one(boot, boot["runs"][0])
+    assert r0 == r0b
+    deck_peaks = {round(p / G, 3) for p in peaks}
+    assert {round(r["deck_peak_g"], 3) for r in r0} <= deck_peaks  # whole impacts, drawn from the record
+
+
+def test_library_seat_sweep_and_embedded_default(tmp_path, capsys, monkeypatch):
+    """A sweep over a library seat's settings: each run's model is the seat file with the
+    setting applied (the same structure as `simulate --seat`), and the embedded default runs
+    from a bare `sms-mj sweep` with its traces and plots."""
+    from sms_mj import seats
+
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 8.0, "seed": 3,
+                        "params": {"setting_pct": [60.0, 140.0]}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}}, "t")
+    model, spring = sweep.build_model("seatA-gas", {"setting_pct": 140.0})
+    st = seats.load("seatA-gas", setting_pct=140.0)
+    assert spring == "gas"
+    p0 = next(e.params["p0"] for e in model.elements if e.name == "gas")
+    assert p0 == st.group("gas-spring").params["p0"][0]
+    s = sweep.run_sweep(spec, tmp_path / "lib", workers=1, progress=False)
+    assert s["runs"] == 2
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sweep, "load", lambda path: {**sweep.parse(
+        {**__import__("tomllib").loads(open(path).read()), "duration_s": 6.0}, str(path))})
+    assert main(["sweep", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["runs"] == 3 and out["reruns"] and (tmp_path / out["reruns"][0]).is_file()
+    assert (tmp_path / "sweeps" / "default" / "runs.parquet").is_file()
+    assert {r["param_setting_pct"] for r in out["table"]} == {50.0, 100.0, 150.0}

@@ -1,0 +1,96 @@
+"""The public API (``import sms_mj``): the issue's four lines, results equal to the CLI's JSON,
+library errors that name parameters, and the CLI's exit codes (2 bad input, 1 a bug)."""
+import json
+
+import numpy as np
+import pytest
+
+import sms_mj
+from sms_mj.cli import main
+from sms_mj.errors import InputError
+
+SEAT_CMD = ["simulate", "--seat", "seatA-gas", "--setting", "100", "--occupant-kg", "70", "--pulse", "half-sine",
+            "--peak-g", "5", "--duration-ms", "250"]
+
+
+def cli_json(capsys, *args):
+    assert main([*args, "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+@pytest.fixture(scope="module")
+def seat_result():
+    seat = sms_mj.load_model("seatA-gas", setting_pct=100, occupant_kg=70)
+    return sms_mj.simulate(seat, sms_mj.half_sine(peak_g=5, duration_ms=250))
+
+
+def test_four_lines_equal_the_cli(seat_result, capsys):
+    out = cli_json(capsys, *SEAT_CMD)
+    assert seat_result.summary.peak_seat_accel_g == out["peak_seat_accel_g"]
+    d = json.loads(json.dumps(seat_result.summary.to_dict()))
+    assert {k: out[k] for k in d} == d
+
+
+def test_metrics_of_a_result_equal_simulate_metrics(seat_result, capsys):
+    out = cli_json(capsys, *SEAT_CMD, "--metrics")
+    m = sms_mj.metrics(seat_result)
+    assert isinstance(m, sms_mj.Metrics)
+    assert json.loads(json.dumps(m.to_dict())) == out["metrics"]
+
+
+def test_metrics_of_a_record_file_equal_the_metrics_command(tmp_path, capsys):
+    t = np.arange(0, 6, 1e-3)
+    az = np.where((t > 2) & (t < 2.1), 4 * sms_mj.G * np.sin(np.pi * (t - 2) / 0.1), 0.0)
+    p = tmp_path / "seat.csv"
+    p.write_text("t,az\n" + "\n".join(f"{a:.6f},{b:.9g}" for a, b in zip(t, az)))
+    out = cli_json(capsys, "metrics", "--record", str(p))
+    assert json.loads(json.dumps(sms_mj.metrics(p).to_dict())) == out
+
+
+def test_summary_is_frozen_and_reads_by_key(seat_result):
+    s = seat_result.summary
+    assert s["bottoming_events"] == s.bottoming_events and s["theta_start_deg"] == s.theta_start_deg
+    sdof = sms_mj.simulate(sms_mj.load_model("sdof")).summary  # no angle joint: no angle keys
+    assert "theta_start_deg" not in sdof and "theta_start_deg" not in sdof.to_dict()
+    with pytest.raises(AttributeError):
+        s.peak_seat_accel_g = 0.0
+
+
+def test_model_defaults_live_on_the_model():
+    f3 = sms_mj.load_model("linkage-f3")
+    assert f3.run_duration(sms_mj.DeckExcitation()) == 5.0
+    sdof = sms_mj.load_model("sdof")
+    res = sms_mj.simulate(sdof)  # the model's default pulse, 4 g / 200 ms, and 2 s after it
+    assert res.summary.peak_deck_accel_g == pytest.approx(4.0) and res.summary.duration_s == pytest.approx(2.2)
+
+
+def test_library_errors_name_the_parameter():
+    with pytest.raises(InputError, match=r"^age 130"):
+        sms_mj.Exposure(age=130)
+    with pytest.raises(InputError, match="spring_rate"):
+        sms_mj.load_model("seatA-gas", spring_rate=3)
+    with pytest.raises(InputError, match="peak_g"):
+        sms_mj.half_sine(peak_g=float("nan"), duration_ms=100)
+
+
+def test_cli_maps_a_library_parameter_to_its_flag(tmp_path, capsys):
+    p = tmp_path / "seat.csv"
+    t = np.arange(0, 3, 1e-3)
+    p.write_text("t,az\n" + "\n".join(f"{a:.6f},0" for a in t))
+    assert main(["metrics", "--record", str(p), "--age", "130"]) == 2
+    err = capsys.readouterr().err
+    assert "--age 130" in err and "error" in err
+
+
+def test_a_bug_is_exit_1_not_bad_input(monkeypatch, capsys):
+    from sms_mj import seats
+
+    def broken(name):
+        raise KeyError("seat_node")
+
+    monkeypatch.setattr(seats, "summary", broken)
+    assert main(["seats", "--json"]) == 1
+    err = capsys.readouterr().err
+    assert "internal error" in err and "--debug" in err and "Traceback" not in err
+    with pytest.raises(KeyError):
+        main(["seats", "--json", "--debug"])
