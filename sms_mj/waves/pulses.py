@@ -13,6 +13,19 @@
   g f_ff t_ff = 2 a_p T/π + a_lift t_lift/2 (the craft leaves and re-enters the water at the
   same vertical speed, so records built of such cycles do not drift).
 * the eight design pulses of table 4.5.
+
+The lift phase (:data:`LIFT_G`, :data:`LIFT_S`) is the one default shared by the sea-state
+generator (:mod:`.seastate`) and the case study's synthetic record
+(:func:`sms_mj.waves.validity.synthetic_knrm_record`).  Source: the thesis reports its level,
+not its length.  Section 4.3.1 (KNRM record, figure 4.10): after impact one "the acceleration
+record quickly decreases to around 10 m/s² from which the acceleration value remains about
+constant"; section 4.3.3: the accelerations after the impact phase "are below the threshold
+of 10 m/s², but they have a significant influence on the required stroke".  The default ramp
+starts at 0.8 g (7.8 m/s², under that 10 m/s² bound) and decays linearly over 0.4 s
+(Δv = a_lift t_lift / 2 = 1.57 m/s).  The 0.4 s is an ASSUMPTION (figure 4.8, which would
+give it, is missing from the text): it is the synthetic record's value, with which the case
+study reproduces tables 5.5–5.8.  The former sea-state value (0.5 g over 0.3 s, 0.74 m/s)
+had no source.
 """
 from __future__ import annotations
 
@@ -22,8 +35,10 @@ import numpy as np
 
 from .. import G
 
+LIFT_G = 0.8  # default start level of the lift phase, g (thesis 4.3.1/4.3.3: below 10 m/s²; see above)
+LIFT_S = 0.4  # default length of the lift phase, s (assumption; the synthetic KNRM record's value)
+
 # Table 4.5: (peak g, duration ms); Δv follows from eq. 4.5
-LIFT_S = 0.3  # default length of the lift phase, s
 
 DESIGN_PULSES = ((2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100))
 
@@ -33,7 +48,7 @@ def halfsine_dv(peak, duration):
     return 2.0 * peak * duration / math.pi
 
 
-def composite_pulse(t, *, peak, duration, a_lift=0.5 * G, t_lift=LIFT_S, ff_fraction=1.0, t_ff=None, start=0.0):
+def composite_pulse(t, *, peak, duration, a_lift=LIFT_G * G, t_lift=LIFT_S, ff_fraction=1.0, t_ff=None, start=0.0):
     """Composite pulse a(t) (m/s²) at times t (n,) s; the impact starts at ``start`` (s).
 
     Returns (a (n,), t_ff used (s)).  Before the free fall and after the lift a = 0.

@@ -1,40 +1,91 @@
-"""Seeded synthetic sea states: from (craft, speed, H1/3, modal period, heading) to an impact
-sequence and a deck record.
+"""Seeded synthetic sea states: from (craft, speed, H1/3, modal period, heading) to the wave
+encounters, the impacts among them, and a deck record.
 
-Model (every step documented; SI inside, the Savitsky–Brown formula in its own units):
+Model (every step and assumption written down; SI inside, Savitsky–Brown in its own units):
 
-1. Encounters (head seas): wave frequencies ω are drawn from the wave spectrum (Pierson–
-   Moskowitz, or JONSWAP with γ = 3.3) as a probability density; each gives an encounter
-   frequency ω_e = ω + ω² U cos(μ)/g (μ = 180° − heading; head seas μ = 0 here) and an
-   encounter period 2π/ω_e; encounters follow one another.
-2. At most one slam per encounter, with probability ``p_slam`` (to match measured rates).
-3. Peak accelerations: threshold a0 (default 1.5 g, the detection threshold) plus an
-   exponential excess.  Savitsky & Brown (1976) give the mean of the 1/10 highest impacts at
-   the centre of gravity,
-       n_cg = 0.0104 (H1/3/b + 0.084)(τ/4)(5/3 − β/30)(V_k/√L)² (L/b)/C_Δ   [g]
-   (L, b, H1/3 in ft, V_k in knots, τ, β in degrees, C_Δ = Δ/(w b³), w = 64 lb/ft³); for
-   a0 + Exp(μ) the mean of the highest tenth is a0 + μ(1 + ln 10), so μ = (n_cg − a0)/3.303
-   (for a0 = 0 this is the issue's ā = 0.303·A1/10).  Outside 3 ≤ L/b ≤ 5, 3–7° trim, 10–30°
+1. **Sea.**  Pierson–Moskowitz in the two-parameter (Bretschneider/ITTC) form
+   S(ω) = 5/16 H1/3² ω_p⁴ ω⁻⁵ exp(−5/4 (ω_p/ω)⁴), or JONSWAP (γ = 3.3, σ = 0.07/0.09)
+   normalised by quadrature so that 4√m0 = H1/3 holds exactly for both.  Default modal period:
+   the fully developed PM sea, Phillips' α = 0.0081 in 5/16 H1/3² ω_p⁴ = α g², i.e.
+   T_p = 2π (5 H1/3² / (16 α g²))^¼ = 5.00 √H1/3 (s, m).  (The former 4√H1/3 + 2 had no source.)
+2. **Encounters** (head to beam seas, heading 90–180°, 180° = head): successive waves, each
+   with a frequency ω drawn from S(ω) as a probability density, encounter frequency
+   ω_e = ω + ω² U cos μ / g (μ = 180° − heading) and encounter period 2π/ω_e.  The encounter
+   rate is therefore 1 / E_S[2π/ω_e] (a renewal process).  ASSUMPTION: one wave per drawn
+   period (no wave groups, no correlation between successive waves).
+3. **Peaks.**  Every encounter gets a peak vertical CG acceleration from Exp(ā) (kinematic,
+   0 at rest): Fridsma's model tests, as used by Savitsky & Brown (1976), find the impact
+   peaks of all wave encounters exponentially distributed.  For Exp(ā) the mean of the
+   highest 1/n of the peaks is A1/n = ā (1 + ln n), so Savitsky & Brown's n_1/10 (the mean
+   of the highest tenth of all impacts) gives ā = n_1/10 / (1 + ln 10) = 0.303 n_1/10:
+       n_1/10 = 0.0104 (H1/3/b + 0.084)(τ/4)(5/3 − β/30)(V_k/√L)² (L/b)/C_Δ   [g]
+   (L, b, H1/3 in ft, V_k in knots, τ, β in degrees, C_Δ = Δ/(w b³), w = 64 lb/ft³).  Users
+   with trial data give ā directly (``a_mean_g``).  Outside 3 ≤ L/b ≤ 5, 3–7° trim, 10–30°
    deadrise, 0.2 ≤ H1/3/b ≤ 0.7, 2 ≤ V_k/√L ≤ 6 a warning is returned.
-4. Durations (the full-scale data of Coe et al., figure 4.6: the largest peaks come with the
-   shortest impacts, 100–450 ms): T = 450 ms − 350 ms·(p − a0)/(p₉₉ − a0) times a log-normal
-   scatter (σ = 0.2), clipped to [100, 450] ms, p₉₉ the 99 % quantile of the peak law.
-5. Deck record: each slam is a composite pulse (free fall that balances the impact and lift
-   velocity changes, the half-sine, a lift phase of 0.5 g decaying over 0.3 s); zero between.
+4. **Impacts** are the encounters whose peak exceeds the threshold a0 (``threshold_g``,
+   default 1.5 g).  The exponential is memoryless, so their peaks are a0 + Exp(ā) with the
+   same ā, at a fraction exp(−a0/ā) of the encounters.  Why 1.5 g: (i) it is the detection
+   threshold of :func:`sms_mj.waves.impacts.segment`, so ``impacts`` finds a generated
+   record's impacts back; (ii) ISO 2631-5 doses go with the sixth power of the peaks, and of
+   Σ a⁶ over all encounters the ones below a0 carry P(Gamma(7) < a0/ā), 3.4 % at a0/ā = 3
+   (ā = 0.5 g) and 0.09 % at a0/ā = 1.5 (ā = 1 g), so R = (Σ a⁶)^⅙ of the deck peaks moves
+   by < 0.6 % (the returned ``dose_share_below_threshold``; a warning above 5 %).  At the
+   seat the effect is larger, since small impacts keep the full lift phase: a linear,
+   critically damped 2 Hz seat at 35 kn in H1/3 1 m (ā = 0.59 g, 3 seeds × 1800 s) gives an
+   ISO 2631-5 R 0.5–1.3 % below that of a0 = 1.0 g and 0.9–2.3 % below a0 = 0.75 g, the
+   same maximum seat peak, for 2.3× fewer simulated impacts than 1.0 g; (iii) the thesis
+   (4.4) leaves out impacts below 2 g as not uncomfortable to HSC operators.  ``p_slam`` (default 1) only thins the encounters (a calibration factor
+   for trial data where not every encounter meets a wave; no slam criterion is implied).
+5. **Durations** in absolute terms (:class:`DurationLaw`): wedge-impact scaling (von Kármán
+   1929, Wagner 1932): for one craft and geometry entering at V, the peak goes as V² and the
+   duration as 1/V, so T = T_ref (a_ref/a)^½ and Δv = 2aT/π ∝ a^½ rises with the peak.
+   T_ref = 300 ms at 1 g: the least-squares fit (slope fixed at −½ in log–log) to the
+   full-scale impacts the thesis gives numbers for, table 4.5 (the FRISC class of Coe et al.
+   figure 4.6/4.15) and table 4.1 (KNRM), gives 307 ms.  Scatter: log-normal, σ = 0.3,
+   truncated at ±2σ (resampled, so nothing piles up at the truncation): at 2 g the band is
+   116–386 ms against the 100–300 ms of the trapezoid of figure 4.15; then bounded to Coe's
+   100–450 ms (section 4.2: shortest duration ≈ 100 ms whatever the peak; with the default
+   threshold only peaks above 2.7 g can reach the 100 ms bound, none the 450 ms one).  The
+   largest peaks thus come with the shortest impacts, and a peak's duration does not depend
+   on the sea it came from (only on the peak and the scatter).  DEPARTURES: the fit's
+   residual σ is 0.57, but table 4.5 was chosen to span the data cloud's edges ("the most
+   diverse wave impacts") over many seas and crafts, not one sea state; its long corner
+   (4 g/300 ms) lies outside the ±2σ band.  One law for both crafts (fitted on the FRISC
+   class; the KNRM impacts of table 4.1 are in the fit).
+6. **Pulse train** (:func:`pulse_train`): each impact is the composite pulse of
+   :mod:`.pulses` (free fall at −g, half-sine, lift ramp; lift default
+   :data:`~.pulses.LIFT_G`/:data:`~.pulses.LIFT_S`), the free fall long enough to balance the
+   impact's and lift's velocity changes.  Cycles never overlap; in time order:
+   an impact that would begin inside the previous half-sine is delayed to its end
+   (``delayed``); the previous lift is cut where the next impact begins; the free fall is
+   shortened to the gap left after the previous lift (``shortened``; that cycle's velocity
+   budget then does not close, which the seat cannot feel: a deck moving at constant velocity
+   is an inertial frame).  Every impact keeps its drawn peak, duration and Δv exactly.
+   Impacts whose half-sine would end after ``duration_s`` are dropped.
+
+Random streams: ``numpy.random.SeedSequence(seed).spawn(4)`` for the encounter periods, the
+``p_slam`` thinning, the peaks and the duration scatter, each drawn once per encounter, so a
+seed gives bit-identical results, and changing the threshold (or ``p_slam``) adds or removes
+impacts without changing the others' times, peaks or durations (before the overlap rules).
 """
 from __future__ import annotations
 
+import functools
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from .. import G
 from ..errors import InputError
-from .pulses import LIFT_S, composite_pulse
+from .pulses import LIFT_G, LIFT_S, halfsine_dv
 
 FT, KN, LB = 0.3048, 0.514444, 0.45359237
 W_SEA = 64.0  # lb/ft³
+PHILLIPS_ALPHA = 0.0081
+DEFAULT_THRESHOLD_G = 1.5
+DOSE_SHARE_WARN = 0.05
+MAX_DURATION_S = 86400.0
 
 
 @dataclass(frozen=True)
@@ -61,8 +112,81 @@ CRAFTS = {
 }
 
 
+@dataclass(frozen=True)
+class DurationLaw:
+    """Impact duration T (s) of a peak a (m/s²): T = t_ref_s (a_ref_g g / a)^exponent times a
+    log-normal scatter exp(σ Z), Z standard normal truncated to |Z| ≤ z_max, bounded to
+    [t_min_s, t_max_s].  Defaults and sources: module docstring, step 5."""
+
+    t_ref_s: float = 0.30
+    a_ref_g: float = 1.0
+    exponent: float = 0.5
+    sigma: float = 0.30
+    z_max: float = 2.0
+    t_min_s: float = 0.10
+    t_max_s: float = 0.45
+
+    def __post_init__(self):
+        _check("DurationLaw.t_ref_s", self.t_ref_s, 0.01, 2.0)
+        _check("DurationLaw.a_ref_g", self.a_ref_g, 0.01, 100.0)
+        _check("DurationLaw.exponent", self.exponent, 0.0, 2.0)
+        _check("DurationLaw.sigma", self.sigma, 0.0, 1.0)
+        _check("DurationLaw.z_max", self.z_max, 0.0, 5.0)
+        _check("DurationLaw.t_min_s", self.t_min_s, 0.001, 2.0)
+        _check("DurationLaw.t_max_s", self.t_max_s, self.t_min_s, 2.0)
+
+    def median(self, peak):
+        """Median duration (s) of peak(s) (m/s²), before the [t_min, t_max] bounds."""
+        return self.t_ref_s * (self.a_ref_g * G / np.asarray(peak, dtype=float)) ** self.exponent
+
+    def band(self, peak):
+        """(lowest, highest) duration (s) the law can give a peak: the ±z_max σ scatter, bounded."""
+        m = self.median(peak)
+        k = math.exp(self.z_max * self.sigma)
+        return np.clip(m / k, self.t_min_s, self.t_max_s), np.clip(m * k, self.t_min_s, self.t_max_s)
+
+    def apply(self, peak, u):
+        """Durations (s) of peaks (m/s²) given uniforms u in [0, 1) (one per peak)."""
+        from scipy.special import ndtr, ndtri
+
+        lo = ndtr(-self.z_max)
+        z = ndtri(lo + np.asarray(u) * (1.0 - 2.0 * lo)) if self.sigma > 0 else 0.0
+        return np.clip(self.median(peak) * np.exp(self.sigma * z), self.t_min_s, self.t_max_s)
+
+
+def _trapz(y, x):
+    """Trapezoidal ∫ y dx (numpy ≥ 1.26 has no np.trapezoid)."""
+    return float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(x)))
+
+
+def _check(name, value, lo, hi, *, lo_open=False, unit=""):
+    """Refuse NaN, ±inf and values outside [lo, hi] (or (lo, hi]) naming ``name``."""
+    ok = isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool)
+    if ok:
+        v = float(value)
+        ok = math.isfinite(v) and (lo < v if lo_open else lo <= v) and v <= hi
+    if not ok:
+        rng = f"{lo:g} {'<' if lo_open else '≤'} {name} ≤ {hi:g}{(' ' + unit) if unit else ''}"
+        raise InputError(f"{name} = {value!r}: accepted {rng}")
+    return float(value)
+
+
+DURATION_LAW = DurationLaw()
+
+
+def _check_craft(craft):
+    if not isinstance(craft, Craft):
+        raise InputError(f"craft = {craft!r}: accepted a Craft (CRAFTS: {', '.join(CRAFTS)})")
+    _check("craft.L", craft.L, 0.0, 100.0, lo_open=True, unit="m")
+    _check("craft.b", craft.b, 0.0, 30.0, lo_open=True, unit="m")
+    _check("craft.mass", craft.mass, 0.0, 1e7, lo_open=True, unit="kg")
+    _check("craft.deadrise_deg", craft.deadrise_deg, 0.0, 60.0, unit="°")
+    _check("craft.trim_deg", craft.trim_deg, 0.0, 20.0, lo_open=True, unit="°")
+
+
 def savitsky_brown(craft, speed_kn, hs_m):
-    """(n_cg g, warnings): mean of the 1/10 highest CG impacts and validity warnings."""
+    """(n_1/10 g, warnings): Savitsky & Brown's mean of the 1/10 highest CG impact peaks of all
+    wave encounters, and its validity warnings."""
     L, b, hs = craft.L / FT, craft.b / FT, hs_m / FT
     c_delta = craft.mass / LB / (W_SEA * b ** 3)
     vk = speed_kn / math.sqrt(L)
@@ -76,77 +200,357 @@ def savitsky_brown(craft, speed_kn, hs_m):
     return n, warn
 
 
+def modal_period(hs_m):
+    """Modal period (s) of the fully developed Pierson–Moskowitz sea of H1/3 = hs_m (m):
+    5/16 H² ω_p⁴ = α g² with Phillips' α = 0.0081, i.e. T_p = 5.00 √H1/3."""
+    return 2 * math.pi * (5 * hs_m ** 2 / (16 * PHILLIPS_ALPHA * G ** 2)) ** 0.25
+
+
+@functools.lru_cache(maxsize=16)
+def _jonswap_norm(gamma):
+    """∫ S_PM γ^r dω / ∫ S_PM dω (dimensionless, quadrature in x = ω/ω_p)."""
+    x = np.linspace(0.05, 30.0, 600001)
+    pm = x ** -5 * np.exp(-1.25 * x ** -4)
+    sig = np.where(x <= 1, 0.07, 0.09)
+    r = np.exp(-((x - 1) ** 2) / (2 * sig ** 2))
+    return 1.0 + float(_trapz(pm * (gamma ** r - 1), x)) / 0.2  # ∫_0^∞ x⁻⁵ e^{-1.25 x⁻⁴} dx = 1/5
+
+
 def spectrum_pdf(w, hs, tp, kind="pm", gamma=3.3):
-    """Wave spectrum S(ω) (m²·s) for ω (n,) rad/s: Pierson–Moskowitz / JONSWAP (modal period tp)."""
+    """Wave spectrum S(ω) (m²·s) for ω (n,) rad/s: Pierson–Moskowitz or JONSWAP (modal period
+    tp s), both with ∫S dω = H1/3²/16 (JONSWAP normalised by quadrature)."""
+    if kind not in ("pm", "jonswap"):
+        raise InputError(f"spectrum = {kind!r}: accepted 'pm' or 'jonswap'")
+    w = np.asarray(w, dtype=float)
     wp = 2 * math.pi / tp
     s = 5 / 16 * hs ** 2 * wp ** 4 / w ** 5 * np.exp(-1.25 * (wp / w) ** 4)
     if kind == "jonswap":
         sig = np.where(w <= wp, 0.07, 0.09)
-        s = s * gamma ** np.exp(-((w - wp) ** 2) / (2 * sig ** 2 * wp ** 2)) * (1 - 0.287 * math.log(gamma))
+        s = s * gamma ** np.exp(-((w - wp) ** 2) / (2 * sig ** 2 * wp ** 2)) / _jonswap_norm(float(gamma))
     return s
 
 
-def impact_sequence(craft, *, speed_kn, hs_m, tp_s=None, duration_s, seed, heading_deg=180.0, p_slam=0.5,
-                    spectrum="pm", threshold_g=1.5):
-    """Impacts (times s, peaks m/s², durations s) and the statistics of one synthetic run."""
-    if speed_kn <= 0 or hs_m <= 0 or duration_s <= 0:
-        raise InputError(f"--speed-kn {speed_kn}, --hs-m {hs_m}, --duration-s {duration_s}: all must be > 0")
-    if not 0 < p_slam <= 1:
-        raise InputError(f"p_slam {p_slam}: accepted 0 < p ≤ 1")
-    if not 90 <= heading_deg <= 180:
-        raise InputError(f"heading {heading_deg}°: the encounter model covers head to beam seas, 90–180°")
-    tp = tp_s if tp_s is not None else 4.0 * math.sqrt(hs_m) + 2.0  # a fully developed sea's modal period
-    rng = np.random.default_rng(seed)
-    n_cg, warn = savitsky_brown(craft, speed_kn, hs_m)
-    a0 = threshold_g * G
-    mu = max(n_cg * G - a0, 0.05 * G) / (1 + math.log(10))
-    if n_cg * G <= a0:
-        warn.append(f"Savitsky–Brown gives n_cg = {n_cg:.3g} g, below the {threshold_g:g} g threshold: "
-                    "the excess mean is floored at 0.05 g")
-    w = np.linspace(0.2, 6.0, 4000)
-    pdf = spectrum_pdf(w, hs_m, tp, spectrum)
-    cdf = np.cumsum(pdf)
-    cdf /= cdf[-1]
-    U = speed_kn * KN
-    cos_mu = -math.cos(math.radians(heading_deg))
-    t, times = 0.0, []
-    while True:
-        wv = np.interp(rng.random(), cdf, w)
-        we = wv + wv * wv * U * cos_mu / G
-        t += 2 * math.pi / we
-        if t >= duration_s:
-            break
-        if rng.random() < p_slam:
-            times.append(t)
-    times = np.array(times)
-    peaks = a0 + rng.exponential(mu, len(times))
-    p99 = a0 + mu * math.log(100)
-    frac = np.clip((peaks - a0) / (p99 - a0), 0, 1)
-    durations = np.clip((0.45 - 0.35 * frac) * rng.lognormal(0.0, 0.2, len(times)), 0.10, 0.45)
-    top = np.sort(peaks)[::-1][: max(1, len(peaks) // 10)] if len(peaks) else np.zeros(1)
-    stats = {"impact_rate_per_min": 60 * len(times) / duration_s, "mean_peak_g": float(peaks.mean() / G) if len(peaks) else 0.0,
-             "a1_10_g": float(top.mean() / G), "savitsky_brown_a1_10_g": n_cg, "impacts": int(len(times)),
-             "modal_period_s": tp, "warnings": warn, "craft": craft.name, "craft_source": craft.source}
-    return times, peaks, durations, stats
+def a1_n(peaks, n):
+    """A1/n: the mean of the highest 1/n of ``peaks`` — of the ⌊N/n⌋ largest values (at least
+    one), N = len(peaks); nan for no peaks.  For an exponential law of mean ā it tends to
+    ā (1 + ln n): 2.10 ā, 3.30 ā and 5.61 ā for n = 3, 10, 100."""
+    x = np.sort(np.asarray(peaks, dtype=float))[::-1]
+    if x.size == 0:
+        return float("nan")
+    return float(x[: max(1, x.size // n)].mean())
 
 
-def pulse_train(t, times, peaks, durations, *, t_lift=LIFT_S):
-    """Composite pulses (default shape) starting at ``times`` on the time axis t (n,) s →
-    az (n,) m/s², zero between.  Where two overlap, the later pulse's non-zero phases win
-    (its free fall overwrites the previous lift tail).  Each pulse is evaluated only over its
-    own span, free fall to end of lift."""
+def _schedule(times, durations, peaks, lift_g, lift_s):
+    """Non-overlapping cycles of impacts in time order: (times, free fall s, lift s, delayed,
+    shortened).  Rules: module docstring, step 6.  The first impact's free fall is never
+    shortened (a record starting inside it simply starts in free fall)."""
+    t = np.array(times, dtype=float)
+    d = np.asarray(durations, dtype=float)
+    n = len(t)
+    delayed = np.zeros(n, bool)
+    for i in range(1, n):
+        end = t[i - 1] + d[i - 1]
+        if t[i] < end:
+            t[i], delayed[i] = end, True
+    lift = np.full(n, float(lift_s))
+    if n > 1:
+        lift[:-1] = np.minimum(lift_s, t[1:] - (t[:-1] + d[:-1]))
+    dv_lift = 0.5 * lift_g * G * lift * (2 - lift / lift_s) if lift_s > 0 else np.zeros(n)  # ∫ of the cut ramp
+    ff_full = (halfsine_dv(np.asarray(peaks, dtype=float), d) + dv_lift) / G
+    prev_end = np.concatenate([[-math.inf], t[:-1] + d[:-1] + lift[:-1]])
+    gap = np.maximum(t - prev_end, 0.0)
+    ff = np.minimum(ff_full, gap)
+    shortened = ff < ff_full
+    return t, ff, lift, delayed, shortened
+
+
+def pulse_train(t, times, peaks, durations, *, lift_g=LIFT_G, lift_s=LIFT_S, free_fall_s=None, lift_len_s=None):
+    """Deck acceleration az (n,) m/s² on the time axis t (n,) s: the impacts' composite pulses
+    (free fall −g, half-sine, lift ramp lift_g·g (1 − s/lift_s)), zero between.
+
+    ``free_fall_s`` and ``lift_len_s`` (one per impact) are a :class:`SeaState`'s; without them
+    the non-overlap rules (module docstring, step 6) are applied to the impacts given, which
+    must be consecutive impacts of one sequence in time order (their times already final).
+    t must be increasing.  Phases never overlap, so no phase is ever overwritten."""
+    t = np.asarray(t, dtype=float)
+    times = np.asarray(times, dtype=float)
+    peaks = np.asarray(peaks, dtype=float)
+    durations = np.asarray(durations, dtype=float)
+    if free_fall_s is None or lift_len_s is None:
+        times, ff, lift, _, _ = _schedule(times, durations, peaks, lift_g, lift_s)
+    else:
+        ff, lift = np.asarray(free_fall_s, dtype=float), np.asarray(lift_len_s, dtype=float)
     az = np.zeros_like(t)
-    for t0, p, d in zip(times, peaks, durations):
-        t_ff = composite_pulse(np.zeros(1), peak=p, duration=d, t_lift=t_lift)[1]
-        lo = np.searchsorted(t, t0 - t_ff)
-        hi = np.searchsorted(t, t0 + d + t_lift, side="right")
-        a, _ = composite_pulse(t[lo:hi], peak=p, duration=d, start=t0, t_lift=t_lift)
-        nz = a != 0
-        az[lo:hi][nz] = a[nz]
+    if t.size == 0:
+        return az
+    on = (times + durations + lift >= t[0]) & (times - ff <= t[-1])  # cycles that touch the axis
+    for t0, p, d, f, L in zip(times[on], peaks[on], durations[on], ff[on], lift[on]):
+        lo, a, hi = np.searchsorted(t, (t0 - f, t0, t0 + d + L))
+        b = np.searchsorted(t, t0 + d, side="right")
+        az[lo:a] = -G
+        az[a:b] = p * np.sin(math.pi * np.clip(t[a:b] - t0, 0.0, d) / d)
+        if L > 0 and lift_s > 0:
+            s = t[b:hi] - t0 - d
+            az[b:hi] = lift_g * G * (1 - s / lift_s)
     return az
 
 
-def deck_record(times, peaks, durations, duration_s, fs=1000.0):
-    """Deck record (t (n,) s, az (n,) m/s²): composite pulses, zero between."""
+@dataclass(frozen=True)
+class SeaState:
+    """One synthetic run: the wave encounters and the impacts among them.
+
+    Arrays (read-only): ``encounter_times`` (s) and ``encounter_peaks`` (m/s², Exp(ā), one per
+    encounter kept by ``p_slam``; nan where thinned out), and per impact ``times`` (s, after
+    the overlap rules), ``peaks`` (m/s²), ``durations`` (s), ``free_fall_s``, ``lift_len_s``
+    (s), ``delayed``, ``shortened`` (bool).  ``dv`` gives each impact's half-sine Δv (m/s)."""
+
+    craft: Craft
+    speed_kn: float
+    hs_m: float
+    tp_s: float
+    heading_deg: float
+    spectrum: str
+    duration_s: float
+    seed: int
+    threshold_g: float
+    a_mean_g: float
+    a_mean_source: str
+    p_slam: float
+    lift_g: float
+    lift_s: float
+    duration_law: DurationLaw
+    savitsky_brown_a1_10_g: float
+    encounter_times: np.ndarray = field(repr=False)
+    encounter_peaks: np.ndarray = field(repr=False)
+    times: np.ndarray = field(repr=False)
+    peaks: np.ndarray = field(repr=False)
+    durations: np.ndarray = field(repr=False)
+    free_fall_s: np.ndarray = field(repr=False)
+    lift_len_s: np.ndarray = field(repr=False)
+    delayed: np.ndarray = field(repr=False)
+    shortened: np.ndarray = field(repr=False)
+    warnings: tuple = ()
+
+    @property
+    def dv(self):
+        return halfsine_dv(self.peaks, self.durations)
+
+    @property
+    def encounters(self):
+        return int(self.encounter_times.size)
+
+    def deck(self, t, idx=None):
+        """Deck az (m/s²) on the time axis t (s), of all impacts or of impact indices ``idx``
+        (consecutive, e.g. one sweep window), with this sequence's own free falls and lifts."""
+        sel = slice(None) if idx is None else np.asarray(idx, dtype=int)
+        return pulse_train(t, self.times[sel], self.peaks[sel], self.durations[sel], lift_g=self.lift_g,
+                           lift_s=self.lift_s, free_fall_s=self.free_fall_s[sel], lift_len_s=self.lift_len_s[sel])
+
+    def deck_record(self, fs=1000.0):
+        """(t (n,) s, az (n,) m/s²) over [0, duration_s) at fs Hz."""
+        _check("fs", fs, 1.0, 1e6, unit="Hz")
+        t = np.arange(0.0, self.duration_s, 1.0 / fs)
+        return t, self.deck(t)
+
+    def to_dict(self):
+        """The JSON statistics (keys in g, s, ms, per minute).  A1/n (``a1_3_g``, ``a1_10_g``,
+        ``a1_100_g``) is the mean of the highest 1/n of ALL encounter peaks (:func:`a1_n`),
+        the statistic of Savitsky & Brown; ``law_a1_n_g`` = ā (1 + ln n).  ``mean_peak_g``
+        and ``impacts_a1_10_g`` are over the impacts (peaks above the threshold)."""
+        pk = self.encounter_peaks[np.isfinite(self.encounter_peaks)] / G
+        a = self.a_mean_g
+        x0 = self.threshold_g / a
+        dms = self.durations * 1000
+        return {
+            "impact_rate_per_min": 60 * self.peaks.size / self.duration_s,
+            "mean_peak_g": float(self.peaks.mean() / G) if self.peaks.size else 0.0,
+            "a1_10_g": a1_n(pk, 10),
+            "savitsky_brown_a1_10_g": self.savitsky_brown_a1_10_g,
+            "impacts": int(self.peaks.size),
+            "modal_period_s": self.tp_s,
+            "warnings": list(self.warnings),
+            "craft": self.craft.name, "craft_source": self.craft.source,
+            "threshold_g": self.threshold_g, "a_mean_g": a, "a_mean_source": self.a_mean_source,
+            "encounters": self.encounters, "slamming_encounters": int(pk.size),
+            "encounter_rate_per_min": 60 * self.encounters / self.duration_s,
+            "a1_3_g": a1_n(pk, 3), "a1_100_g": a1_n(pk, 100),
+            "law_a1_3_g": a * (1 + math.log(3)), "law_a1_10_g": a * (1 + math.log(10)),
+            "law_a1_100_g": a * (1 + math.log(100)),
+            "impact_fraction": float(self.peaks.size / pk.size) if pk.size else 0.0,
+            "law_impact_fraction": math.exp(-x0),
+            "impacts_a1_10_g": a1_n(self.peaks / G, 10) if self.peaks.size else 0.0,
+            "dose_share_below_threshold": _dose_share(x0),
+            "p_slam": self.p_slam, "lift_g": self.lift_g, "lift_s": self.lift_s,
+            "duration_ms": ({"median": float(np.median(dms)), "min": float(dms.min()), "max": float(dms.max())}
+                            if dms.size else None),
+            "dv_m_s": ({"median": float(np.median(self.dv)), "min": float(self.dv.min()), "max": float(self.dv.max())}
+                       if dms.size else None),
+            "duration_law": asdict(self.duration_law),
+            "impacts_delayed": int(self.delayed.sum()), "free_falls_shortened": int(self.shortened.sum()),
+            "spectrum": self.spectrum, "heading_deg": self.heading_deg,
+        }
+
+    def write_exceedance_plot(self, path):
+        """PNG at ``path``: (left) probability of exceedance per encounter (log) against the
+        peak, all encounters and the impacts beside the law exp(−a/ā); (right) impact
+        durations against the peak beside the duration law.  Returns str(path)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        pk = np.sort(self.encounter_peaks[np.isfinite(self.encounter_peaks)] / G)[::-1]
+        n = pk.size
+        fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.6))
+        if n:
+            p_exc = np.arange(1, n + 1) / n
+            imp = pk > self.threshold_g
+            ax.semilogy(pk[~imp], p_exc[~imp], ".", ms=3, color="0.6", label=f"encounters below threshold ({(~imp).sum()})")
+            ax.semilogy(pk[imp], p_exc[imp], "o", ms=3.5, mfc="none", color="C0", label=f"impacts ({imp.sum()})")
+        a = np.linspace(0, max(pk.max() if n else 0, self.threshold_g + 3 * self.a_mean_g) * 1.05, 200)
+        ax.semilogy(a, np.exp(-a / self.a_mean_g), "k-", lw=1.2, label=f"law exp(−a/ā), ā = {self.a_mean_g:.3g} g")
+        ax.axvline(self.threshold_g, color="C3", ls="--", lw=1, label=f"threshold a0 = {self.threshold_g:g} g")
+        lo = 0.5 / max(n, 1)
+        ax.set_ylim(lo, 1.2)
+        ax.set_xlim(0, a[-1])
+        ax.set_xlabel("peak vertical CG acceleration a (g, kinematic)")
+        ax.set_ylabel("probability of exceedance per encounter")
+        ax.set_title(f"{self.craft.name}, {self.speed_kn:g} kn, H1/3 {self.hs_m:g} m, {self.duration_s:g} s, seed {self.seed}",
+                     fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+        law = self.duration_law
+        if self.peaks.size:
+            bx.plot(self.peaks / G, self.durations * 1000, "o", ms=3.5, mfc="none", color="C0", label="impacts")
+        ag = np.linspace(max(0.3, self.threshold_g * 0.8), max(8.0, (self.peaks.max() / G) if self.peaks.size else 0), 200)
+        lo_b, hi_b = law.band(ag * G)
+        bx.plot(ag, np.clip(law.median(ag * G), law.t_min_s, law.t_max_s) * 1000, "k-", lw=1.2,
+                label=f"median {law.t_ref_s * 1000:g} ms·({law.a_ref_g:g} g/a)^{law.exponent:g}")
+        bx.fill_between(ag, lo_b * 1000, hi_b * 1000, color="k", alpha=0.12, label=f"±{law.z_max:g}σ, σ = {law.sigma:g}")
+        tab = np.array([(2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100)])
+        bx.plot(tab[:, 0], tab[:, 1], "s", color="C1", ms=5, label="thesis table 4.5")
+        bx.set_xlabel("peak a (g)")
+        bx.set_ylabel("impact duration (ms)")
+        bx.set_ylim(0, 500)
+        bx.set_title("duration law (wedge scaling T ∝ a^−½)", fontsize=10)
+        bx.grid(True, alpha=0.3)
+        bx.legend(fontsize=8, loc="upper right")
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        return str(path)
+
+
+def sea_state(craft, *, speed_kn, hs_m, duration_s, seed, tp_s=None, heading_deg=180.0, spectrum="pm", gamma=3.3,
+              threshold_g=DEFAULT_THRESHOLD_G, a_mean_g=None, p_slam=1.0, lift_g=LIFT_G, lift_s=LIFT_S,
+              duration_law=DURATION_LAW):
+    """The :class:`SeaState` of one seeded synthetic run (model: module docstring).
+
+    Every argument is checked (NaN, ±inf, negative, absurd: :class:`~sms_mj.errors.InputError`
+    naming it and the accepted range) before anything is drawn."""
+    _check_craft(craft)
+    speed_kn = _check("speed_kn", speed_kn, 0.0, 80.0, lo_open=True, unit="kn")
+    hs_m = _check("hs_m", hs_m, 0.0, 10.0, lo_open=True, unit="m")
+    duration_s = _check("duration_s", duration_s, 0.0, MAX_DURATION_S, lo_open=True, unit="s")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise InputError(f"seed = {seed!r}: accepted an integer ≥ 0")
+    if tp_s is not None:
+        tp_s = _check("tp_s", tp_s, 1.0, 30.0, unit="s")
+    heading_deg = _check("heading_deg", heading_deg, 90.0, 180.0, unit="° (head to beam seas; 180 = head)")
+    if spectrum not in ("pm", "jonswap"):
+        raise InputError(f"spectrum = {spectrum!r}: accepted 'pm' or 'jonswap'")
+    gamma = _check("gamma", gamma, 1.0, 10.0)
+    threshold_g = _check("threshold_g", threshold_g, 0.0, 20.0, lo_open=True, unit="g")
+    if a_mean_g is not None:
+        a_mean_g = _check("a_mean_g", a_mean_g, 0.0, 10.0, lo_open=True, unit="g")
+    p_slam = _check("p_slam", p_slam, 0.0, 1.0, lo_open=True)
+    lift_g = _check("lift_g", lift_g, 0.0, 2.0, unit="g")
+    lift_s = _check("lift_s", lift_s, 0.0, 2.0, unit="s")
+    if not isinstance(duration_law, DurationLaw):
+        raise InputError(f"duration_law = {duration_law!r}: accepted a DurationLaw")
+
+    tp = tp_s if tp_s is not None else modal_period(hs_m)
+    n_sb, sb_warn = savitsky_brown(craft, speed_kn, hs_m)
+    if a_mean_g is None:
+        a_mean, source, warn = n_sb / (1 + math.log(10)), "savitsky-brown", list(sb_warn)
+    else:
+        a_mean, source, warn = a_mean_g, "given", []
+    if a_mean <= 0 or not math.isfinite(a_mean):
+        raise InputError(f"Savitsky–Brown gives n_1/10 = {n_sb!r} g for this craft: give a_mean_g")
+
+    # encounters: inverse-CDF sampling of S(ω) on ω ∈ [0.25, 12] ω_p (0.002 % of m0 outside)
+    wp = 2 * math.pi / tp
+    w = np.linspace(0.25 * wp, 12.0 * wp, 8001)
+    pdf = spectrum_pdf(w, hs_m, tp, spectrum, gamma)
+    cdf = np.concatenate([[0.0], np.cumsum(0.5 * (pdf[1:] + pdf[:-1]) * np.diff(w))])
+    cdf /= cdf[-1]
+    U = speed_kn * KN
+    cos_mu = -math.cos(math.radians(heading_deg))
+    we_of = w + w * w * U * cos_mu / G
+    mean_te = float(_trapz(pdf * 2 * np.pi / we_of, w) / _trapz(pdf, w))
+    s_enc, s_slam, s_peak, s_dur = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(4))
+    block = int(1.1 * duration_s / mean_te) + 64
+    periods, total = [], 0.0
+    while total < duration_s:  # every period > 0 and finite (inputs checked), so this ends
+        wv = np.interp(s_enc.random(block), cdf, w)
+        p = 2 * math.pi / (wv + wv * wv * U * cos_mu / G)
+        periods.append(p)
+        total += float(p.sum())
+    enc_t = np.cumsum(np.concatenate(periods))
+    enc_t = enc_t[enc_t < duration_s]
+    n = enc_t.size
+    kept = s_slam.random(n) < p_slam
+    peaks_all = s_peak.exponential(a_mean * G, n)
+    u_dur = s_dur.random(n)
+    enc_peaks = np.where(kept, peaks_all, np.nan)
+    imp = kept & (peaks_all > threshold_g * G)
+    peaks = peaks_all[imp]
+    durs = duration_law.apply(peaks, u_dur[imp])
+    times, ff, lift, delayed, shortened = _schedule(enc_t[imp], durs, peaks, lift_g, lift_s)
+    keep = times + durs <= duration_s
+    if not keep.all():  # the record would end inside the last impact(s); the lift before is kept as cut
+        times, peaks, durs, ff, lift, delayed, shortened = (x[keep] for x in (times, peaks, durs, ff, lift, delayed, shortened))
+    if threshold_g < 1.0:
+        warn.append(f"threshold_g = {threshold_g:g} g is below the 1 g impact-end rule of sms_mj.waves.impacts: "
+                    "impacts that small have no impact phase in a record's segmentation")
+    share = _dose_share(threshold_g / a_mean)
+    if share > DOSE_SHARE_WARN:
+        warn.append(f"encounters below threshold_g = {threshold_g:g} g carry {100 * share:.1f} % of the sixth-power "
+                    f"peak dose (ā = {a_mean:.3g} g): lower the threshold")
+    if peaks.size and shortened.mean() > 0.1:
+        warn.append(f"{100 * shortened.mean():.0f} % of the impacts follow the previous cycle too closely for a full "
+                    "free fall (shortened)")
+    arrays = dict(encounter_times=enc_t, encounter_peaks=enc_peaks, times=times, peaks=peaks, durations=durs,
+                  free_fall_s=ff, lift_len_s=lift, delayed=delayed, shortened=shortened)
+    for v in arrays.values():
+        v.setflags(write=False)
+    return SeaState(craft=craft, speed_kn=speed_kn, hs_m=hs_m, tp_s=tp, heading_deg=heading_deg, spectrum=spectrum,
+                    duration_s=duration_s, seed=int(seed), threshold_g=threshold_g, a_mean_g=a_mean,
+                    a_mean_source=source, p_slam=p_slam, lift_g=lift_g, lift_s=lift_s, duration_law=duration_law,
+                    savitsky_brown_a1_10_g=n_sb, warnings=tuple(warn), **arrays)
+
+
+def _dose_share(x0):
+    """Share of E[a⁶] of Exp(ā) below a0 = x0 ā: P(Gamma(7) < x0)."""
+    from scipy.stats import gamma as gamma_dist
+
+    return float(gamma_dist.cdf(x0, 7))
+
+
+def impact_sequence(craft, *, speed_kn, hs_m, tp_s=None, duration_s, seed, heading_deg=180.0, p_slam=1.0,
+                    spectrum="pm", threshold_g=DEFAULT_THRESHOLD_G, a_mean_g=None, lift_g=LIFT_G, lift_s=LIFT_S):
+    """Compatibility: (times s, peaks m/s², durations s, stats dict) of :func:`sea_state`.
+    The times are the final (overlap-ruled) ones; :func:`pulse_train` and :func:`deck_record`
+    rebuild the same free falls from consecutive impacts."""
+    s = sea_state(craft, speed_kn=speed_kn, hs_m=hs_m, tp_s=tp_s, duration_s=duration_s, seed=seed,
+                  heading_deg=heading_deg, p_slam=p_slam, spectrum=spectrum, threshold_g=threshold_g,
+                  a_mean_g=a_mean_g, lift_g=lift_g, lift_s=lift_s)
+    return np.array(s.times), np.array(s.peaks), np.array(s.durations), s.to_dict()
+
+
+def deck_record(times, peaks, durations, duration_s, fs=1000.0, *, lift_g=LIFT_G, lift_s=LIFT_S):
+    """Compatibility: deck record (t (n,) s, az (n,) m/s²) of consecutive impacts, composite
+    pulses under the non-overlap rules, zero between (:meth:`SeaState.deck_record` is the same
+    for a whole sequence)."""
     t = np.arange(0.0, duration_s, 1.0 / fs)
-    return t, pulse_train(t, times, peaks, durations)
+    return t, pulse_train(t, times, peaks, durations, lift_g=lift_g, lift_s=lift_s)

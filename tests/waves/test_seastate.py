@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy import stats
 from scipy.integrate import trapezoid
 
 from sms_mj import G
@@ -33,26 +34,30 @@ def test_reproducible_and_seeded():
 
 
 def test_rate_and_a1_10_follow_the_model():
-    """Over 4 h: impacts/min = p·(1/E[T_e]) with E[T_e] from the spectrum by quadrature, and
-    the sample A1/10 equals Savitsky–Brown's n_cg (the exponential model's defining property)."""
+    """Over 4 h: encounters/min = 1/E[T_e] with E[T_e] from the spectrum by quadrature, the
+    p_slam-kept encounters a fraction p, and the A1/10 of ALL kept encounter peaks equals
+    Savitsky–Brown's n_1/10 (the old test held the thresholded impacts to it: that was the bug
+    of issue 18; tolerance: the tail-mean sd ā √((2 − p)/(N p)) at p = 0.1, times 4)."""
     c = ss.CRAFTS["frisc"]
     dur, p, U = 4 * 3600.0, 0.5, 30 * 0.514444
     times, peaks, durs, st = ss.impact_sequence(c, speed_kn=30, hs_m=1.5, tp_s=6.0, duration_s=dur, seed=3, p_slam=p)
-    assert st["savitsky_brown_a1_10_g"] > 1.5 + 0.3  # well above the detection threshold
     w = np.linspace(0.2, 6.0, 200001)
     pdf = ss.spectrum_pdf(w, 1.5, 6.0)
     we = w + w * w * U / G
     mean_te = trapezoid(pdf * 2 * np.pi / we, w) / trapezoid(pdf, w)
-    assert st["impact_rate_per_min"] == pytest.approx(60 * p / mean_te, rel=0.03)
-    assert st["a1_10_g"] == pytest.approx(st["savitsky_brown_a1_10_g"], rel=0.03)
+    assert st["encounter_rate_per_min"] == pytest.approx(60 / mean_te, rel=0.03)
+    assert st["slamming_encounters"] / st["encounters"] == pytest.approx(p, abs=0.03)
+    a, N = st["a_mean_g"], st["slamming_encounters"]
+    assert abs(st["a1_10_g"] - st["savitsky_brown_a1_10_g"]) < 4 * a * math.sqrt(1.9 / (0.1 * N))
     assert np.all((durs >= 0.1) & (durs <= 0.45))
     # the largest peaks come with the shortest impacts (figure 4.6)
-    assert np.corrcoef(peaks, durs)[0, 1] < -0.5
+    assert stats.spearmanr(peaks, durs).statistic < -0.2
 
 
 def test_bad_input():
+    """Library parameter names in the messages (they used to name CLI flags)."""
     c = ss.CRAFTS["frisc"]
-    with pytest.raises(InputError, match="--speed-kn"):
+    with pytest.raises(InputError, match="speed_kn = -1"):
         ss.impact_sequence(c, speed_kn=-1, hs_m=1, duration_s=10, seed=1)
     with pytest.raises(InputError, match="heading"):
         ss.impact_sequence(c, speed_kn=30, hs_m=1, duration_s=10, seed=1, heading_deg=20)
