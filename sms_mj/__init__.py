@@ -32,6 +32,7 @@ _API = {
     "run_sweep": "sms_mj.api",
     "cross_check": "sms_mj.api",
     "sea_state": "sms_mj.waves.seastate",
+    "SeaState": "sms_mj.waves.seastate",
     "DeckExcitation": "sms_mj.engine.deck",
     "HalfSine": "sms_mj.engine.deck",
     "Exposure": "sms_mj.injury.iso2631_5",

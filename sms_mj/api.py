@@ -47,17 +47,18 @@ def half_sine(*, peak_g: float, duration_ms: float, channel: str = "heave", star
     return DeckExcitation(**{ch: HalfSine(peak * (G if ch != "pitch_acc" else 1.0), dur, float(start_s))})
 
 
-def composite_pulse(*, peak_g: float, duration_ms: float, lift_g: float = 0.5, lift_s: float | None = None,
+def composite_pulse(*, peak_g: float, duration_ms: float, lift_g: float | None = None, lift_s: float | None = None,
                     fs: float = 1000.0) -> DeckExcitation:
     """A heave record of one wave impact as a composite pulse (:mod:`sms_mj.waves.pulses`):
     the free fall that balances the velocity changes, the half-sine of ``peak_g`` over
-    ``duration_ms``, and a lift phase of ``lift_g`` (g) decaying over ``lift_s`` (s; default
-    the module's ``LIFT_S``), sampled at ``fs`` Hz from the start of the free fall."""
+    ``duration_ms``, and a lift phase of ``lift_g`` (g) decaying over ``lift_s`` (s; defaults
+    the sea states' ``LIFT_G``, ``LIFT_S``), sampled at ``fs`` Hz from the start of the free fall."""
     from sms_mj.waves import pulses
 
     peak = _check_positive("peak_g", peak_g, "g") * G
     dur = _check_positive("duration_ms", duration_ms, "ms") / 1000.0
     t_lift = pulses.LIFT_S if lift_s is None else _check_positive("lift_s", lift_s, "s")
+    lift_g = pulses.LIFT_G if lift_g is None else lift_g
     if not (math.isfinite(lift_g) and lift_g >= 0):
         raise InputError(f"lift_g {lift_g!r} is out of range: accepted a finite number ≥ 0 g")
     fs = _check_positive("fs", fs, "Hz")

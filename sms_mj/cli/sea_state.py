@@ -1,21 +1,30 @@
-"""`sms-mj sea-state`: a seeded synthetic impact sequence and deck record."""
+"""`sms-mj sea-state`: a seeded synthetic sea state: its encounters, the impacts among them
+and the deck record (model: :mod:`sms_mj.waves.seastate`)."""
 from __future__ import annotations
 
 from sms_mj import G
 from sms_mj.cli._common import _common, _emit
-from sms_mj.errors import InputError
 
 
 def register(sub):
+    from sms_mj.waves import pulses, seastate
+
     ss = sub.add_parser("sea-state", help="seeded synthetic impact sequence and deck record (Savitsky & Brown)")
     ss.add_argument("--craft", default="frisc", help="frisc (default) or knrm")
-    ss.add_argument("--speed-kn", type=float, required=True)
+    ss.add_argument("--speed-kn", type=float, required=True, help="craft speed, kn")
     ss.add_argument("--hs-m", type=float, required=True, help="significant wave height H1/3, m")
-    ss.add_argument("--tp-s", type=float, help="modal period, s (default 4√Hs + 2)")
-    ss.add_argument("--heading-deg", type=float, default=180.0, help="wave heading, 180 = head seas")
-    ss.add_argument("--p-slam", type=float, default=0.5, help="probability of a slam per encounter")
+    ss.add_argument("--tp-s", type=float, help="modal period, s (default 5.00·√Hs, the fully developed PM sea)")
+    ss.add_argument("--heading-deg", type=float, default=180.0, help="wave heading, 180 = head seas (90–180)")
+    ss.add_argument("--threshold-g", type=float, default=seastate.DEFAULT_THRESHOLD_G,
+                    help=f"smallest encounter peak simulated as an impact, g (default {seastate.DEFAULT_THRESHOLD_G:g})")
+    ss.add_argument("--a-mean-g", type=float,
+                    help="mean encounter peak ā, g (default: from Savitsky & Brown's n_1/10, ā = 0.303 n_1/10)")
+    ss.add_argument("--p-slam", type=float, default=1.0,
+                    help="calibration factor: the fraction of encounters that meet a wave (default 1)")
+    ss.add_argument("--lift-g", type=float, default=pulses.LIFT_G, help=f"lift phase start level, g (default {pulses.LIFT_G:g})")
+    ss.add_argument("--lift-s", type=float, default=pulses.LIFT_S, help=f"lift phase length, s (default {pulses.LIFT_S:g})")
     ss.add_argument("--spectrum", choices=("pm", "jonswap"), default="pm")
-    ss.add_argument("--duration-s", type=float, required=True)
+    ss.add_argument("--duration-s", type=float, required=True, help="sea time, s (up to 86400)")
     ss.add_argument("--seed", type=int, required=True)
     ss.add_argument("--format", choices=("csv", "parquet"), default="csv",
                     help="deck record file under --out: deck.csv (default) or deck.parquet (t s, az m/s²)")
@@ -27,18 +36,13 @@ def run(a):
     from sms_mj.io import write_csv, write_json
     from sms_mj.waves import seastate
 
-    if a.craft not in seastate.CRAFTS:
-        raise InputError(f"--craft {a.craft!r}: accepted {', '.join(seastate.CRAFTS)}")
-    if a.duration_s > 86400:
-        raise InputError(f"--duration-s {a.duration_s}: accepted up to 86400 s")
-    if a.tp_s is not None and a.tp_s <= 0:
-        raise InputError(f"--tp-s {a.tp_s}: accepted > 0")
-    times, peaks, durations, st = seastate.impact_sequence(
-        seastate.CRAFTS[a.craft], speed_kn=a.speed_kn, hs_m=a.hs_m, tp_s=a.tp_s, duration_s=a.duration_s,
-        seed=a.seed, heading_deg=a.heading_deg, p_slam=a.p_slam, spectrum=a.spectrum)
+    s = seastate.sea_state(a.craft, speed_kn=a.speed_kn, hs_m=a.hs_m, tp_s=a.tp_s, duration_s=a.duration_s,
+                           seed=a.seed, heading_deg=a.heading_deg, p_slam=a.p_slam, spectrum=a.spectrum,
+                           threshold_g=a.threshold_g, a_mean_g=a.a_mean_g, lift_g=a.lift_g, lift_s=a.lift_s)
+    st = s.to_dict()
     out = dict(st, speed_kn=a.speed_kn, hs_m=a.hs_m, duration_s=a.duration_s, seed=a.seed)
     if a.out:
-        t, az = seastate.deck_record(times, peaks, durations, a.duration_s)
+        t, az = s.deck_record()
         if a.format == "parquet":
             import pyarrow as pa
             import pyarrow.parquet as pq
@@ -49,12 +53,22 @@ def run(a):
         else:
             write_csv(a.out / "deck.csv", ["t", "az"], [t, az])
             rec = a.out / "deck.csv"
-        write_csv(a.out / "impacts.csv", ["t_impact_s", "peak_g", "duration_ms"], [times, peaks / G, durations * 1000])
+        write_csv(a.out / "impacts.csv", ["t_impact_s", "peak_g", "duration_ms", "dv_m_s", "free_fall_s", "delayed",
+                                          "shortened"],
+                  [s.times, s.peaks / G, s.durations * 1000, s.dv, s.free_fall_s, s.delayed.astype(int),
+                   s.shortened.astype(int)])
+        out["plot"] = s.write_exceedance_plot(a.out / "exceedance.png")
         write_json(a.out / "sea_state.json", out)
         out["record"] = str(rec)
-    text = (f"{a.craft} at {a.speed_kn:g} kn in H1/3 = {a.hs_m:g} m: {st['impacts']} impacts in {a.duration_s:g} s "
-            f"({st['impact_rate_per_min']:.1f}/min), mean peak {st['mean_peak_g']:.2f} g, A1/10 {st['a1_10_g']:.2f} g "
-            f"(Savitsky–Brown {st['savitsky_brown_a1_10_g']:.2f} g)")
+    dur = st["duration_ms"]
+    text = (f"{a.craft} at {a.speed_kn:g} kn in H1/3 = {a.hs_m:g} m: {st['encounters']} encounters, "
+            f"ā {st['a_mean_g']:.3f} g ({st['a_mean_source']}); {st['impacts']} impacts above {st['threshold_g']:g} g "
+            f"in {a.duration_s:g} s ({st['impact_rate_per_min']:.1f}/min), mean peak {st['mean_peak_g']:.2f} g\n"
+            f"  encounter peaks A1/3 {st['a1_3_g']:.2f}, A1/10 {st['a1_10_g']:.2f}, A1/100 {st['a1_100_g']:.2f} g "
+            f"(exponential law {st['law_a1_3_g']:.2f}, {st['law_a1_10_g']:.2f}, {st['law_a1_100_g']:.2f} g; "
+            f"Savitsky–Brown A1/10 {st['savitsky_brown_a1_10_g']:.2f} g)")
+    if dur:
+        text += f"\n  durations {dur['min']:.0f}–{dur['max']:.0f} ms (median {dur['median']:.0f} ms)"
     for w in st["warnings"]:
         text += f"\n  warning: {w}"
     _emit(a, out, text)

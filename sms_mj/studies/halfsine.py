@@ -39,8 +39,11 @@ def synthetic_knrm_record(fs=1000.0):
     """A synthetic three-impact record after table 4.1 and figure 4.8 (NOT the measured KNRM
     record, which is not available): free fall at −1 g before each impact, an impact with a
     fast rise and slower decay (a half-sine on a warped time axis, φ = (s/T)^0.7) with the peak
-    and duration of table 4.1, then a lift phase at +0.8 g decaying linearly over 0.4 s.
+    and duration of table 4.1, then the lift phase of the sea states
+    (:data:`sms_mj.waves.pulses.LIFT_G` = 0.8 g decaying linearly over ``LIFT_S`` = 0.4 s).
     Returns (t (n,) s, az (n,) m/s²)."""
+    from sms_mj.waves.pulses import LIFT_G, LIFT_S
+
     t = np.arange(0.0, 9.0, 1.0 / fs)
     az = np.zeros_like(t)
     for t0, (pk, ms) in zip((1.5, 4.5, 7.0), TABLE_4_1):
@@ -49,8 +52,8 @@ def synthetic_knrm_record(fs=1000.0):
         az = np.where((s >= -0.7) & (s < 0), -G, az)
         on = (s >= 0) & (s <= T)
         az = np.where(on, pk * G * np.sin(np.pi * np.clip(s / T, 0, 1) ** 0.7), az)
-        lift = (s > T) & (s <= T + 0.4)
-        az = np.where(lift, 0.8 * G * (1 - (s - T) / 0.4), az)
+        lift = (s > T) & (s <= T + LIFT_S)
+        az = np.where(lift, LIFT_G * G * (1 - (s - T) / LIFT_S), az)
     return t, az
 
 

@@ -30,6 +30,7 @@ def gather(spec, out, wall, ran, n_imp):
                "simulated_s": float(sum(r.get("simulated_s", 0.0) for r in runs)),
                "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
+               "warnings": sorted({w for r in runs for w in r.get("warnings", [])}),
                "table": table(runs), "plots": plots(runs, impacts, out)}
     text = json.dumps(summary, indent=2)
     atomic_write(out / "summary.json", lambda p: p.write_text(text))

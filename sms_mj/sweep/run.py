@@ -19,6 +19,8 @@ from sms_mj.sweep.sources import deck_source
 from sms_mj.sweep.spec import build_model
 
 PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
+# sea-state statistics carried into each run row (:meth:`sms_mj.waves.seastate.SeaState.to_dict`)
+SEA_STATS = ("threshold_g", "a_mean_g", "encounters", "a1_3_g", "a1_100_g", "dose_share_below_threshold")
 
 
 def _windows(times, durations, ffs, duration_s):
@@ -98,6 +100,7 @@ def run_one(spec, run):
     run_row = {"run": run["run"], "seed": run["seed"], "repeat": run["repeat"], **{f"param_{k}": v for k, v in run["params"].items()},
                **{f"sea_{k}": v for k, v in sea.items() if v is not None and k != "units"}, "impacts": len(rows),
                "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
+               **{k: st[k] for k in SEA_STATS if k in st}, "warnings": list(st.get("warnings", [])),
                "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
                "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
                "unsettled_windows": sum(not r["settled"] for r in rows), "simulated_s": simulated,

@@ -26,19 +26,34 @@ RECORD_FREE_FALL_S = 0.7
 
 @dataclass(frozen=True)
 class SeaStateSource:
-    """Impacts of a synthetic sea state (arrays: s, m/s², s)."""
+    """Impacts of a synthetic sea state (:class:`sms_mj.waves.seastate.SeaState`); a window's
+    signal is the deck record of its impacts alone, with the free falls (some shortened by
+    the overlap rules) that the whole record has."""
 
-    times: np.ndarray
-    peaks: np.ndarray
-    durations: np.ndarray
-    free_fall: list
-    stats: dict
-    duration_s: float
+    sea: object
+
+    @property
+    def times(self):
+        return self.sea.times
+
+    @property
+    def durations(self):
+        return self.sea.durations
+
+    @property
+    def free_fall(self):
+        return self.sea.free_fall_s
+
+    @property
+    def stats(self):
+        return self.sea.to_dict()
+
+    @property
+    def duration_s(self):
+        return self.sea.duration_s
 
     def signal(self, t, idx):
-        from sms_mj.waves import seastate
-
-        return seastate.pulse_train(t, self.times[idx], self.peaks[idx], self.durations[idx])
+        return self.sea.deck(t, list(idx))
 
 
 @dataclass(frozen=True)
@@ -65,16 +80,17 @@ def deck_source(spec, run):
     return _record(spec, run, sea)
 
 
-def _sea_state(spec, run, sea):
+def sea_state_of(sea, *, duration_s, seed):
+    """The :class:`~sms_mj.waves.seastate.SeaState` of a sweep's ``[sea]`` point."""
     from sms_mj.waves import seastate
-    from sms_mj.waves.pulses import composite_pulse
 
-    craft = seastate.CRAFTS[sea["craft"]]
-    times, peaks, durs, st = seastate.impact_sequence(
-        craft, speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"], duration_s=spec["duration_s"],
-        seed=run["seed"], p_slam=sea["p_slam"])
-    ffs = [composite_pulse(np.zeros(1), peak=p, duration=d)[1] for p, d in zip(peaks, durs)]
-    return SeaStateSource(times, peaks, durs, ffs, st, spec["duration_s"])
+    return seastate.sea_state(sea["craft"], speed_kn=sea["speed_kn"], hs_m=sea["hs_m"], tp_s=sea["tp_s"],
+                              duration_s=duration_s, seed=seed, p_slam=sea["p_slam"], threshold_g=sea["threshold_g"],
+                              a_mean_g=sea["a_mean_g"], lift_g=sea["lift_g"], lift_s=sea["lift_s"])
+
+
+def _sea_state(spec, run, sea):
+    return SeaStateSource(sea_state_of(sea, duration_s=spec["duration_s"], seed=run["seed"]))
 
 
 def _record(spec, run, sea):

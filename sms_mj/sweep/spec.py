@@ -18,7 +18,8 @@ from sms_mj.errors import InputError
 SCHEMA = "sms-mj-sweep/1"
 DEFAULT_SWEEP = Path(__file__).resolve().parents[1] / "data" / "default-sweep.toml"  # the main job, embedded
 TOP = {"schema", "model", "duration_s", "seed", "design", "samples", "repeats", "params", "sea", "exposure"}
-SEA_KEYS = {"craft", "speed_kn", "hs_m", "tp_s", "p_slam", "record", "units", "mode"}
+SEA_KEYS = {"craft", "speed_kn", "hs_m", "tp_s", "p_slam", "threshold_g", "a_mean_g", "lift_g", "lift_s", "record",
+            "units", "mode"}
 def load(path):
     """Parse and check a sweep file; returns the spec dict with the run list."""
     path = Path(path)
@@ -74,7 +75,11 @@ def parse(d, source="<sweep>"):
         for k in ("units", "mode"):
             if k in sea:
                 raise err("[sea]", k, "only with record = \"deck.csv\"")
-        sea = {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0, "tp_s": None, "p_slam": 0.5, **sea}
+        from sms_mj.waves import pulses, seastate
+
+        sea = {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0, "tp_s": None, "p_slam": 1.0,
+               "threshold_g": seastate.DEFAULT_THRESHOLD_G, "a_mean_g": None, "lift_g": pulses.LIFT_G,
+               "lift_s": pulses.LIFT_S, **sea}
     params = d.get("params", {})
     seed = d.get("seed", 1)
     if not isinstance(seed, int) or seed < 0:
@@ -91,6 +96,14 @@ def parse(d, source="<sweep>"):
         return list(v) if isinstance(v, list) else [v]
 
     sea_axes = {k: axis(v) for k, v in sea.items()}
+    if "record" not in sea:  # every sea point is checked now, before any run
+        from sms_mj.sweep.sources import sea_state_of
+
+        for combo in itertools.product(*sea_axes.values()):
+            try:
+                sea_state_of(dict(zip(sea_axes, combo)), duration_s=float(duration), seed=0)
+            except InputError as e:
+                raise InputError(f"{source}, [sea]: {e}") from None
     rng = np.random.default_rng(seed)
     points = []
     if design == "grid":

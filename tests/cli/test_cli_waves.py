@@ -1,5 +1,6 @@
 """`sms-mj impacts` and `sms-mj sea-state`: the issue's keys, files, bad input (exit 2)."""
 import json
+import math
 
 import numpy as np
 import pytest
@@ -98,3 +99,33 @@ def test_sea_state_parquet_record_reads_back_as_the_csv(tmp_path, capsys):
     csv = np.loadtxt(tmp_path / "c" / "deck.csv", delimiter=",", skiprows=1)
     assert np.allclose(tab.column("az").to_numpy(), csv[:, 1], rtol=1e-9, atol=1e-9)
     assert not list((tmp_path / "p").glob(".*tmp*"))
+
+
+def test_sea_state_issue_command_keys_plot_and_threshold(tmp_path, capsys):
+    """The naval architect's command: the whole exponential law's statistics beside its closed
+    forms (A1/n = ā(1 + ln n)), the exceedance plot, and a lower threshold adding impacts."""
+    argv = "sea-state --craft frisc --speed-kn 30 --hs-m 1.2 --duration-s 1800 --seed 5 --json".split()
+    rc, out, _ = run(argv + ["--out", str(tmp_path / "o")], capsys)
+    d = json.loads(out)
+    assert rc == 0
+    a = d["a_mean_g"]
+    assert d["threshold_g"] == 1.5 and d["encounters"] > d["impacts"] > 0
+    for n, key in ((3, "law_a1_3_g"), (10, "law_a1_10_g"), (100, "law_a1_100_g")):
+        assert d[key] == pytest.approx(a * (1 + math.log(n)), rel=1e-12)
+    assert d["law_a1_10_g"] == pytest.approx(d["savitsky_brown_a1_10_g"], rel=1e-12)  # ā = n_1/10 / (1 + ln 10)
+    png = tmp_path / "o" / "exceedance.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and d["plot"] == str(png)
+    rc, out2, _ = run(argv + ["--threshold-g", "1.0"], capsys)
+    d2 = json.loads(out2)
+    assert rc == 0 and d2["impacts"] > d["impacts"] and d2["encounters"] == d["encounters"]
+
+
+@pytest.mark.parametrize("flag", ["--duration-s", "--speed-kn", "--hs-m", "--tp-s", "--threshold-g", "--a-mean-g"])
+def test_sea_state_nan_is_refused_naming_the_flag(tmp_path, capsys, flag):
+    argv = ["sea-state", "--speed-kn", "30", "--hs-m", "1", "--duration-s", "60", "--seed", "1"]
+    if flag in argv:
+        argv[argv.index(flag) + 1] = "nan"
+    else:
+        argv += [flag, "nan"]
+    rc, _, err = run(argv + ["--out", str(tmp_path / "o")], capsys)
+    assert rc == 2 and f"{flag} nan" in err and not (tmp_path / "o").exists()

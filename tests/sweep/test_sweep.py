@@ -85,13 +85,14 @@ def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
 def test_windowed_simulation_equals_continuous(tmp_path):
     """The per-impact seat peaks of the windowed run equal those of one continuous simulation
     of the whole deck record (the seat settles between windows, so windows are exact)."""
+    # ā = 1 g (trial data): a slam-rich sea, so that 20 s hold several impacts
     spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 20.0, "seed": 9,
-                        "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+                        "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}})
     run = spec["runs"][0]
     rows, _ = sweep.run_one(spec, run)
-    assert rows and all(r["settled"] for r in rows)
+    assert len(rows) >= 2 and all(r["settled"] for r in rows)
     times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
-                                                     duration_s=20.0, seed=run["seed"])
+                                                     duration_s=20.0, seed=run["seed"], a_mean_g=1.0)
     t, az = seastate.deck_record(times, peaks, durs, 20.0)
     res = simulate(build("sdof", fn_hz=2.0), DeckExcitation(az=az, t=t), duration=20.0, record_bodies=False)
     for r in rows:
@@ -143,10 +144,11 @@ def test_record_replay_equals_synthetic_and_bootstrap_keeps_impacts(tmp_path):
     """A sweep replaying the deck record of a synthetic run finds the same impacts and the same
     seat peaks; the block bootstrap is seeded (same seed, same run) and never cuts an impact."""
     syn = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 4,
-                       "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}})
+                       "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}})
     rows_syn, _ = sweep.run_one(syn, syn["runs"][0])
+    assert len(rows_syn) >= 3
     times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
-                                                     duration_s=30.0, seed=syn["runs"][0]["seed"])
+                                                     duration_s=30.0, seed=syn["runs"][0]["seed"], a_mean_g=1.0)
     t, az = seastate.deck_record(times, peaks, durs, 30.0)
     rec = tmp_path / "deck.csv"
     rec.write_text("t,az\n" + "\n".join(f"{float(a):.6f},{float(b):.10g}" for a, b in zip(t, az)))
@@ -173,17 +175,22 @@ def test_library_seat_sweep_and_embedded_default(tmp_path, capsys, monkeypatch):
     from sms_mj import seats
 
     spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 8.0, "seed": 3,
-                        "params": {"setting_pct": [60.0, 140.0]}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}}, "t")
+                        "params": {"setting_pct": [60.0, 140.0]},
+                        "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.5}}, "t")
     model, spring = sweep.build_model("seatA-gas", {"setting_pct": 140.0})
     st = seats.load("seatA-gas", setting_pct=140.0)
     assert spring == "gas"
     p0 = next(e.params["p0"] for e in model.elements if e.name == "gas")
     assert p0 == st.group("gas-spring").params["p0"][0]
     s = sweep.run_sweep(spec, tmp_path / "lib", workers=1, progress=False)
-    assert s["runs"] == 2
+    assert s["runs"] == 2 and s["impacts"] > 0
     monkeypatch.chdir(tmp_path)
-    monkeypatch.setattr(sweep, "load", lambda path: {**sweep.parse(
-        {**__import__("tomllib").loads(open(path).read()), "duration_s": 6.0}, str(path))})
+
+    def short(path):  # the embedded default, shortened, in a slam-rich sea (ā = 1.5 g) so that it has impacts
+        d = __import__("tomllib").loads(open(path).read())
+        return sweep.parse({**d, "duration_s": 10.0, "sea": {**d["sea"], "a_mean_g": 1.5}}, str(path))
+
+    monkeypatch.setattr(sweep, "load", short)
     assert main(["sweep", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["runs"] == 3 and out["reruns"] and (tmp_path / out["reruns"][0]).is_file()
