@@ -145,7 +145,7 @@ FLAGS = {
     "study": "--study", "moving_average": "--moving-average", "lowpass_hz": "--lowpass-hz", "end": "--end",
     "impacts": "--impacts", "speed_kn": "--speed-kn", "hs_m": "--hs-m", "tp_s": "--tp-s", "duration_s": "--duration-s",
     "threshold_g": "--threshold-g", "heading_deg": "--heading-deg", "p_slam": "--p-slam", "a_mean_g": "--a-mean-g",
-    "lift_g": "--lift-g", "lift_s": "--lift-s", "duration": "--duration",
+    "lift_g": "--lift-g", "lift_s": "--lift-s", "duration": "--duration", "craft": "--craft", "seed": "--seed",
 }
 _FLAG_RE = None
 
@@ -159,5 +159,6 @@ def flag_message(err, args=None):
     global _FLAG_RE
     if _FLAG_RE is None:
         names = "|".join(sorted(map(re.escape, FLAGS), key=len, reverse=True))
-        _FLAG_RE = re.compile(rf"(^|, |; |with |use |and )({names})(?:=| (?=[^\s]))")
+        value = r"(?=[-+\d.'\"\[]|nan|inf|None|True|False|<)"  # a value follows: a number, a quoted text, …
+        _FLAG_RE = re.compile(rf"(^|, |; |with |use |and )({names})(?: = |=| ){value}")
     return _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]} ", str(err))

@@ -33,9 +33,9 @@ def path_of(seat):
         return DATA / f"{seat}.toml"
     p = Path(seat)
     if p.suffix != ".toml" and not p.exists():
-        raise InputError(f"seat {seat}: not a seat name ({', '.join(SEATS)}) nor a .toml file")
+        raise InputError(f"seat {str(seat)!r}: not a seat name ({', '.join(SEATS)}) nor a .toml file")
     if not p.is_file():
-        raise InputError(f"seat {seat}: no such file")
+        raise InputError(f"seat {str(seat)!r}: no such file")
     return p
 
 
