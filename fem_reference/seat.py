@@ -11,16 +11,11 @@ the same occupant and the same spring preload)::
     setting_pct = 100.0          spring setting, 0–200 % of the occupant's weight
     setting_element = "gas"      element whose preload the setting adjusts (a gas-spring
                                  or a spring), default: none (the file's values hold)
-    rigid = ["..."]              beams the MuJoCo compiler welds (a seat frame); the FEM
-                                 solves them as the stiff beams they are
-    hinge_factor = 1.0           MuJoCo only (0.5–1.5): scales the EI/ℓ hinges of its rigid
-                                 finite element chains (a discretisation correction, see
-                                 sms_mj.seats.leaf); the FEM ignores it
-    axial_element = "..."        MuJoCo only: a beam element whose rigid segment also gets an
-    axial_k = 2.0e7              axial slide of stiffness axial_k (N/m), the axial give of a
-                                 closed leaf loop (rigid segments have none); the FEM's beams
-                                 have their own EA and ignore both
     title, source                free text
+
+    [seat.mujoco]                MuJoCo-only options (rigid, hinge_factor, axial_element,
+                                 axial_k: sms_mj.models.from_structure); this solver passes
+                                 the table through untouched
 
 Setting (a departure: the thesis only says "the initial pressure is adjusted as a
 percentage of the weight of the operator" and "0 % balances the unoccupied seat"):
@@ -53,8 +48,7 @@ import numpy as np
 from fem_reference.errors import StructureError
 
 SEAT_KEYS = {"seat_node", "spring", "occupant_node", "occupant_kg", "setting_pct", "setting_element",
-             "title", "source", "rigid", "hinge_factor", "axial_element", "axial_k"}
-HINGE_FACTOR = (0.5, 1.5)
+             "title", "source", "mujoco"}
 OCCUPANT_KG = (30.0, 200.0)
 SETTING_PCT = (0.0, 200.0)
 RIGID = ("bar", "bar-linear", "beam", "beam-linear", "beam-corotational", "beam-large-rotation")

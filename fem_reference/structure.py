@@ -27,9 +27,8 @@ Schema ``sms-mj-structure/1`` (every table and key; SI units throughout)::
                       of the main spring element (its extreme lengths are reported),
                       occupant_node, occupant_kg (30–200), setting_pct (0–200) and
                       setting_element (a gas-spring or spring whose preload balances the
-                      seat), rigid = [frame beams the MuJoCo compiler welds],
-                      hinge_factor (MuJoCo's chain hinges, 0.5–1.5), axial_element and
-                      axial_k (a MuJoCo axial slide in one chain segment), title, source;
+                      seat), title, source, and a [seat.mujoco] table of MuJoCo-only
+                      options passed through untouched;
                       the occupant and the setting are applied here, so both solvers see the
                       same structure (fem_reference.seat)
 
@@ -319,20 +318,8 @@ def _seat_table(ctx, st, groups, masses, X, fixed, gravity, node_ref):
         occ_kg = ctx.number(where, "occupant_kg", seat["occupant_kg"], "positive")
         if not lo <= occ_kg <= hi:
             raise ctx.err(where, "occupant_kg", f"{occ_kg:g} kg is outside the accepted range {lo:g}–{hi:g} kg")
-    if "hinge_factor" in seat:
-        lo, hi = _seat.HINGE_FACTOR
-        f = ctx.number(where, "hinge_factor", seat["hinge_factor"], "positive")
-        if not lo <= f <= hi:
-            raise ctx.err(where, "hinge_factor", f"{f:g} is outside the accepted range {lo:g}–{hi:g}")
-        seat["hinge_factor"] = f
-    if ("axial_element" in seat) != ("axial_k" in seat):
-        raise ctx.err(where, "axial_element" if "axial_k" in seat else "axial_k",
-                      "axial_element and axial_k go together")
-    if "axial_element" in seat:
-        name = seat["axial_element"]
-        if name not in by_name or by_name[name][0].type not in ("beam", "beam-linear", "beam-corotational"):
-            raise ctx.err(where, "axial_element", f"{name!r} is not a beam element")
-        seat["axial_k"] = ctx.number(where, "axial_k", seat["axial_k"], "positive")
+    if "mujoco" in seat and not isinstance(seat["mujoco"], dict):
+        raise ctx.err(where, "mujoco", "must be a table ([seat.mujoco]); its keys are the MuJoCo compiler's")
     if "setting_element" in seat:
         name = seat["setting_element"]
         if name not in by_name:

@@ -79,7 +79,8 @@ def read_record(path: str | Path, *, units: str = "si") -> DeckExcitation:
 
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration: float | None = None, dt: float | None = None,
-             integrator: str = "RK4", lowpass_hz: float | None = None, record_bodies: bool = True):
+             integrator: str = "RK4", lowpass_hz: float | None = None, record_bodies: bool = True,
+             stepping: str = "reference"):
     """Run ``model`` (from :func:`load_model`) on ``deck`` from its unloaded rest state.
 
     Parameters
@@ -98,6 +99,9 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration: float | Non
         ``"RK4"`` (default), ``"euler"``, ``"implicitfast"``, ``"implicit"``.
     lowpass_hz
         Zero-phase 4th-order Butterworth low-pass of the reported accelerations, Hz.
+    stepping
+        ``"reference"`` (default): the step from the stiffest element throughout;
+        ``"adaptive"``: a large step away from stiff zones (:mod:`sms_mj.engine.adaptive`).
 
     Returns
     -------
@@ -112,7 +116,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration: float | Non
     if lowpass_hz is not None:
         _check_positive("lowpass_hz", lowpass_hz, "Hz")
     return _simulate(model, deck, duration=duration, dt=dt, integrator=integrator, lowpass_hz=lowpass_hz,
-                     record_bodies=record_bodies)
+                     record_bodies=record_bodies, stepping=stepping)
 
 
 @dataclass(frozen=True)
@@ -192,7 +196,7 @@ def metrics(record_or_result, *, exposure=None, iso2631_5: str = "2004", deck=No
 
 
 def run_sweep(spec_or_path, out: str | Path, *, workers: int | None = None, scheduler: str | None = None,
-              progress: bool = False) -> dict:
+              progress: bool = False, stepping: str = "reference") -> dict:
     """Run a Monte Carlo sweep (schema ``sms-mj-sweep/1``) into directory ``out``.
 
     ``spec_or_path``: a sweep file, a parsed spec (:func:`sms_mj.sweep.load`) or the TOML's
@@ -208,7 +212,7 @@ def run_sweep(spec_or_path, out: str | Path, *, workers: int | None = None, sche
         spec = sweep.parse(spec_or_path)
     else:
         raise InputError(f"spec_or_path: a sweep file path or dict, not {type(spec_or_path).__name__}")
-    return sweep.run_sweep(spec, Path(out), workers=workers, scheduler=scheduler, progress=progress)
+    return sweep.run_sweep(spec, Path(out), workers=workers, scheduler=scheduler, progress=progress, stepping=stepping)
 
 
 def cross_check(seats=None, *, reduced: bool = False) -> list:

@@ -23,6 +23,9 @@ def register(sub):
     s.add_argument("--duration", type=float, help="simulated time, s")
     s.add_argument("--dt", type=float, help="time step, s (default: from the stiffest element)")
     s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
+    s.add_argument("--stepping", choices=("reference", "adaptive"), default="reference",
+                   help="reference (default): the step from the stiffest element throughout; adaptive: a large step "
+                        "away from stiff zones (sms_mj.engine.adaptive)")
     s.add_argument("--lowpass-hz", type=float, help="zero-phase Butterworth low-pass of accelerations, Hz")
     s.add_argument("--rerun", nargs="?", const="", help="write a rerun recording (default logs/<model>.rrd)")
     s.add_argument("--solver", choices=("mujoco", "fem"), default="mujoco",
@@ -42,7 +45,8 @@ def run(a):
         return _simulate_fem(a)
     model = _build_model(a)
     deck = _deck(a, model)
-    res = simulate(model, deck, duration=a.duration, dt=a.dt, integrator=a.integrator, lowpass_hz=a.lowpass_hz)
+    res = simulate(model, deck, duration=a.duration, dt=a.dt, integrator=a.integrator, lowpass_hz=a.lowpass_hz,
+                   stepping=a.stepping)
     s = res.summary.to_dict()
     s["model"] = model.name
     if getattr(a, "seat", None) is not None:

@@ -18,6 +18,8 @@ def register(sub):
     sw.add_argument("--rerun", "--rerun-worst", dest="rerun_worst", type=int, nargs="?", const=1, metavar="N",
                     help="re-simulate the N worst impacts (highest seat peaks; N = 1 when omitted) into logs/*.rrd "
                          "(default none; 1 for the embedded default)")
+    sw.add_argument("--stepping", choices=("reference", "adaptive"), default="reference",
+                    help="time-step path of every run (default reference; see simulate --stepping)")
     sw.set_defaults(func=run)
 
 
@@ -37,13 +39,14 @@ def run(a):
     a.out = a.out or Path("sweeps") / a.file.stem
     a.rerun_worst = a.rerun_worst or 0
     spec = sweep.load(a.file)
-    s = sweep.run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, progress=not a.json)
+    s = sweep.run_sweep(spec, a.out, workers=a.workers, scheduler=a.scheduler, progress=not a.json,
+                        stepping=a.stepping)
     if a.rerun_worst:
         import pyarrow.parquet as pq
 
         imp = pq.read_table(a.out / "impacts.parquet").to_pylist()
         worst = sorted(imp, key=lambda r: -r["seat_peak_g"])[: a.rerun_worst]
-        s["reruns"] = [sweep.rerun_impact(spec, r["run"], r["impact"],
+        s["reruns"] = [sweep.rerun_impact({**spec, "stepping": a.stepping}, r["run"], r["impact"],
                                           Path("logs") / f"sweep-run{r['run']:05d}-impact{r['impact']:04d}.rrd")
                        for r in worst]
     text = (f"{s['runs']} runs ({s['runs_this_call']} now), {s['impacts']} impacts, {s['wall_s']:.1f} s, "

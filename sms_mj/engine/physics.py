@@ -24,6 +24,13 @@ class SeatPhysics:
         src = self.d.sensordata if data is None else data
         return src[..., adr:adr + dim]
 
+    def sensor_slice(self, name):
+        """Column of a scalar sensor in a sensordata row (an int index)."""
+        adr, dim = self._sensor[name]
+        if dim != 1:
+            raise KeyError(f"sensor {name!r} has {dim} components")
+        return int(adr)
+
     def element_lengths(self):
         """Element lengths, m, shape (n_elements,)."""
         return self.d.ten_length[self.tendon_ids].copy()

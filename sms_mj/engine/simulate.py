@@ -99,6 +99,44 @@ def _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, chunk):
     return k
 
 
+def _fixed_steps(m, d, ph, h, duration, record_bodies, stop, stop_after):
+    """The reference path: ``duration`` s at the fixed step h.  Returns (sensordata (n, ·),
+    qpos (n, nq), body positions (n, nbody, 3) or empty, n)."""
+    n = int(round(duration / h)) + 1
+    sd = np.empty((n, m.nsensordata))
+    qp = np.empty((n, m.nq))
+    nb = m.nbody
+    xp = np.empty((n, nb, 3)) if record_bodies else np.empty((0, nb, 3))
+    every = max(1, int(round(0.01 / h)))
+    k_after = int(math.ceil(stop_after / h))
+    if record_bodies or np.any(d.xfrc_applied):
+        for k in range(n):
+            qp[k] = d.qpos
+            mujoco.mj_step(m, d)
+            sd[k] = d.sensordata
+            if record_bodies:
+                xp[k] = d.xpos  # positions of the state stepped from (mj_step runs forward first)
+            if stop is not None and k >= k_after and k % every == 0 and stop(ph, sd[k]):
+                n = k + 1
+                sd, qp, xp = sd[:n], qp[:n], xp[:n] if record_bodies else xp
+                break
+    else:
+        n = _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, max(every, 256))
+        sd, qp = sd[:n], qp[:n]
+    return sd, qp, xp, n
+
+
+def _body_positions(m, qp):
+    """Body positions (n, nbody, 3), m, of the positions ``qp`` (n, nq) (forward kinematics)."""
+    d = mujoco.MjData(m)
+    out = np.empty((qp.shape[0], m.nbody, 3))
+    for k in range(qp.shape[0]):
+        d.qpos[:] = qp[k]
+        mujoco.mj_kinematics(m, d)
+        out[k] = d.xpos
+    return out
+
+
 def _cached_static(model, dt=1e-3, qpos0=None):
     """The unloaded static equilibrium, computed once per model description and step (a sweep
     simulates one model window after window; the rest state does not depend on the deck input).
@@ -176,6 +214,9 @@ class Result:
     qpos: np.ndarray
     body_pos: np.ndarray
     lowpass_hz: float | None = None
+    stepping: str = "reference"
+    dt_large: float | None = None  # s, the large step of the adaptive path (None: reference)
+    steps: dict | None = None  # {"small": n, "large": n} steps taken
     summary: Summary | None = None
 
     @property
@@ -198,9 +239,12 @@ def _events(model, t, zones):
     return out
 
 
+STEPPING = ("adaptive", "reference")
+
+
 def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
              start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
-             initial_qpos=None, stop=None, stop_after=0.0):
+             initial_qpos=None, stop=None, stop_after=0.0, stepping="reference"):
     """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
 
     duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
@@ -209,6 +253,10 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     time once t ≥ ``stop_after`` s; the run ends (and its arrays are cut) at the first True.
 
     dt: step, s (None: chosen from the stiffest element, see :mod:`sms_mj.engine.timestep`).
+    stepping: ``"reference"`` (default): the step from the stiffest element throughout;
+    ``"adaptive"``: the large step where no element is near a stiff zone, that step where one
+    is (:mod:`sms_mj.engine.adaptive`), output on the uniform grid of the small step.  A given
+    ``dt``, or step loads, mean the reference path.
     start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).
     loads: apply the model's step loads from t = 0.  lowpass_hz: optional zero-phase
     Butterworth low-pass of the reported accelerations.  Returns a :class:`Result`.
@@ -218,6 +266,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         duration = model.run_duration(deck)
     if not (np.isfinite(duration) and duration > 0):
         raise InputError(f"duration {duration!r} s is out of range: accepted duration > 0 s")
+    if stepping not in STEPPING:
+        raise InputError(f"stepping {stepping!r}: accepted {', '.join(STEPPING)}")
     integ = integrator.upper()
     if integ not in _timestep.STABLE:
         raise InputError(f"integrator {integrator!r}: accepted {sorted(_timestep.STABLE)}")
@@ -238,27 +288,31 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     if q0 is not None:
         d.qpos[:] = q0
     ph.apply_loads(loads)
-    n = int(round(duration / h)) + 1
-    sd = np.empty((n, m.nsensordata))
-    qp = np.empty((n, m.nq))
-    nb = m.nbody
-    xp = np.empty((n, nb, 3)) if record_bodies else np.empty((0, nb, 3))
-    every = max(1, int(round(0.01 / h)))
-    k_after = int(math.ceil(stop_after / h))
-    if record_bodies or np.any(d.xfrc_applied):
-        for k in range(n):
-            qp[k] = d.qpos
-            mujoco.mj_step(m, d)
-            sd[k] = d.sensordata
-            if record_bodies:
-                xp[k] = d.xpos  # positions of the state stepped from (mj_step runs forward first)
-            if stop is not None and k >= k_after and k % every == 0 and stop(ph, sd[k]):
-                n = k + 1
-                sd, qp, xp = sd[:n], qp[:n], xp[:n] if record_bodies else xp
-                break
+    h_large = None
+    if stepping == "adaptive" and dt is None and not np.any(d.xfrc_applied):
+        h_large = _timestep.large_step(model, ph, h_small=h, shortest=deck.shortest_feature())
+    if h_large is not None:
+        from sms_mj.engine import adaptive
+
+        meff = ph.effective_masses()
+        mujoco.mj_resetData(m, d)
+        if q0 is not None:
+            d.qpos[:] = q0
+        t_raw, sd_raw, qp_raw, n_small, n_large = adaptive.step(m, d, model, ph, duration=duration, h_small=h,
+                                                                h_large=h_large, meff=meff, stop=stop,
+                                                                stop_after=stop_after)
+        m.opt.timestep = h
+        if t_raw.size and np.all(np.isfinite(sd_raw)):
+            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw]), h)
+            sd, qp = cols[:, :m.nsensordata], cols[:, m.nsensordata:]
+        else:
+            sd, qp = sd_raw if sd_raw.size else np.full((1, m.nsensordata), np.nan), qp_raw
+        n = sd.shape[0]
+        xp = _body_positions(m, qp) if record_bodies else np.empty((0, m.nbody, 3))
+        steps = {"small": n_small, "large": n_large}
     else:
-        n = _rollout_steps(m, d, ph, n, sd, qp, stop, k_after, max(every, 256))
-        sd, qp = sd[:n], qp[:n]
+        sd, qp, xp, n = _fixed_steps(m, d, ph, h, duration, record_bodies, stop, stop_after)
+        steps = {"small": n, "large": 0}
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
     if any(bad) or not np.all(np.isfinite(sd)):
         k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
@@ -297,7 +351,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
                  deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
                  seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
                  lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
-                 qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz)
+                 qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
+                 dt_large=h_large, steps=steps)
     res.summary = summarise(res)
     return res
 

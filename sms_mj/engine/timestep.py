@@ -16,6 +16,23 @@ the position rule alone (h = 2.2e-4 s) left 1.9e-3 rad, the velocity rule brings
 1e-4 level (5e-5 rad at 1e-5 s, converging at first order).
 A requested step with
 h·ω_max above the integrator's stability bound is refused.
+
+Adaptive stepping (the default, :mod:`sms_mj.engine.adaptive`): the step above (the small
+step h_S, from the bottomed stiffness) is needed only where an element is in or near a stiff
+zone.  Elsewhere the run takes the large step
+
+    h_L = min(LARGE_MAX = 2 ms, 1.0/λ_d, 0.3/ω_j, 0.3/(2 ω_rest), shortest input feature/50),
+
+λ_d the largest damper rate c/m_eff (RK4 at h·λ = 1: 2 % amplitude error per step on a mode
+that decays by 63 % per step), ω_j the joints' own springs, ω_rest = max √(k(L_0)/m_eff) of
+the springs at the starting (rest) state, so that the rest state is well inside the bound below.  The bound that decides: a sample (tendon length L, rate V) is *hot* when any spring's
+tangent stiffness k(L') somewhere in L' ∈ L ± 2|V|h_L (five probes: the reach of the next
+large step, twice) gives h_L·√(k/m_eff) > 0.3, or a law with a force jump changes zone there.
+The first hot sample of an optimistic large-step chunk cuts the chunk one sample before it;
+from there the run steps at h_S until a small chunk ends on a sample that is no longer hot.
+Where h_L ≤ 1.5 h_S, or with a given dt or step loads, the whole run takes h_S (the
+reference path, ``stepping="reference"``).  RK4 at both steps (implicitfast does not see the
+custom passive forces in its derivatives, so it gains nothing on the stiff zones).
 """
 from __future__ import annotations
 
@@ -27,6 +44,11 @@ from sms_mj.errors import InputError
 
 ACCURATE = 0.3
 STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
+LARGE_MAX = 2e-3  # s: the largest step of the adaptive path
+DAMP_ACCURATE = 1.0  # h·λ bound of a damper's rate c/m_eff on the large step (RK4: amplitude error 2 % per step of a mode that decays 63 % per step)
+FEATURE_STEPS = 50  # large steps per shortest input feature
+REST_MARGIN = 2.0  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot
+LARGE_GAIN = 1.5  # the adaptive path is taken only where h_L > LARGE_GAIN·h_S
 
 
 def stiffest(model, meff):
@@ -123,3 +145,24 @@ def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=ma
             f"dt {dt:g} s is unstable for element '{name}' ({why}): h·ω_max = {w * dt:.3g} > {limit} "
             f"({integrator} stability bound); use dt <= {limit / w:.3g} s (accurate: {auto:.3g} s)")
     return float(dt), w, name
+
+
+def large_step(model, physics, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
+    """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
+    would not pay (h_L ≤ LARGE_GAIN·h_small)."""
+    meff = physics.effective_masses()
+    lam_d = 0.0
+    for el, me in zip(model.elements, meff):
+        if not el.is_spring and np.isfinite(me):
+            lam_d = max(lam_d, el.params["c"] / me)
+    wj, _ = joint_stiffest(physics.m, physics.d)
+    # the springs at the starting state (the rest state): h_L must leave it well inside the
+    # accurate bound, or every sample near rest would be hot
+    from sms_mj.engine.adaptive import tangent_stiffness
+
+    L, V = physics.element_lengths(), physics.element_rates()
+    w_rest = max([math.sqrt(float(tangent_stiffness(el, np.array([L[i]]), np.array([V[i]]))[0]) / me)
+                  for i, (el, me) in enumerate(zip(model.elements, meff)) if el.is_spring and np.isfinite(me)] or [0.0])
+    h = min(h_max, DAMP_ACCURATE / lam_d if lam_d > 0 else h_max, ACCURATE / wj if wj > 0 else h_max,
+            ACCURATE / (REST_MARGIN * w_rest) if w_rest > 0 else h_max, shortest / FEATURE_STEPS)
+    return h if h > LARGE_GAIN * h_small else None

@@ -74,4 +74,4 @@ def summary(name):
             "source": s.seat.get("source", ""), "seat_node": s.seat["seat_node"], "spring": s.seat.get("spring"),
             "occupant_kg": s.seat.get("occupant_kg"), "setting_pct": s.seat.get("setting_pct"),
             "setting_element": s.seat.get("setting_element"), "setting_force_N": s.seat.get("setting_force_N"),
-            "mass_kg": float(np.sum(s.masses["m"])), "hinge_factor": s.seat.get("hinge_factor"), "elements": els}
+            "mass_kg": float(np.sum(s.masses["m"])), "hinge_factor": s.seat.get("mujoco", {}).get("hinge_factor"), "elements": els}

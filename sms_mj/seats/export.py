@@ -70,13 +70,14 @@ def main(root="mjcf_models"):
     from sms_mj.seats import load
 
     root = Path(root)
+    for name in SEATS:  # the structure files first: the MJCF is compiled from them
+        (DATA / f"{name}.toml").write_text(seat_toml(name))
     for name in [*MODELS, *SEATS]:
         d = root / folder(name)
         d.mkdir(parents=True, exist_ok=True)
         (d / f"{folder(name)}.xml").write_text(model_xml(name))
         (d / "scene.xml").write_text(scene_xml(name))
     for name in SEATS:
-        (DATA / f"{name}.toml").write_text(seat_toml(name))
         d = root / folder(name)
         draw(load(name), d / f"{folder(name)}.png", title=f"{name} at the top of its stroke (from the file)")
         (d / "README.md").write_text(readme(name))
@@ -99,7 +100,7 @@ def readme(name):
                 f"{info['setting_force_N']:.1f} N at the top)" if info["setting_element"] else
                 "no setting (the leaves are not adjustable)")
              + f"; total mass {info['mass_kg']:g} kg."
-             + (f"  MuJoCo hinge factor {info['hinge_factor']:.6g} (`[seat] hinge_factor`, derived below)."
+             + (f"  MuJoCo hinge factor {info['hinge_factor']:.6g} (`[seat.mujoco] hinge_factor`, derived below)."
                 if info.get("hinge_factor") is not None else ""), "",
              "| element | type | nodes | parameters (SI) |", "| --- | --- | --- | --- |"]
     for nm, e in info["elements"].items():

@@ -15,7 +15,7 @@ research"; seat C is only named in table 5.1):
 
 * leaves horizontal and unloaded in the file, 0.10 m apart (h), roots at x = 0 (deck post,
   clamped: u, v, θ fixed), tips at x = 0.6 m;
-* seat frame: a rigid vertical coupler between the tips (``[seat] rigid``; the FEM solves it
+* seat frame: a rigid vertical coupler between the tips (``[seat.mujoco] rigid``; the FEM solves it
   as a beam 10⁴ times stiffer than a leaf), the seat node S at its middle carrying seat
   (18 kg) and occupant; 1 kg at each tip;
 * damper c = 800 N·s/m between a deck node 0.3 m below S and S;
@@ -29,7 +29,7 @@ Each leaf is discretised into ``n`` elements (FEM: co-rotational beams; MuJoCo: 
 finite element method of :mod:`sms_mj.models.from_structure`, a hinge EI/ℓ at each element's
 midpoint).
 
-Seat B's MuJoCo hinge correction (``[seat] hinge_factor``, MuJoCo only).  A guided leaf
+Seat B's MuJoCo hinge correction (``[seat.mujoco] hinge_factor``, MuJoCo only).  A guided leaf
 under a tip force P carries the linear moment M(x) = P (L/2 − x).  The chain's hinges sit at
 the element midpoints x_i = (i + ½) ℓ, ℓ = L/n, so its compliance is the midpoint rule of
 ∫ M²/EI dx:  Σ ℓ M(x_i)² / EI = P² L³ (1 − 1/n²) / (12 EI), against the exact P² L³ / (12 EI).
@@ -38,7 +38,7 @@ Hinges of stiffness (1 − 1/n²) EI/ℓ make the chain's bending compliance exa
 checks it against the closed form).  Seat C's pinned leaves carry a cantilever moment
 (midpoint-rule factor 1 − 1/(4n²), 0.4 % at n = 8); left uncorrected, it passes.
 
-Seat B's axial give (``[seat] axial_element`` / ``axial_k``, MuJoCo only).  Rigid segments do
+Seat B's axial give (``[seat.mujoco] axial_element`` / ``axial_k``, MuJoCo only).  Rigid segments do
 not stretch, but the closed loop deck–leaf 1–frame–leaf 2–deck needs it: (a) the frame's
 rotation stretches one leaf and shortens the other (the A h² term of C.17, 0.55 % of the
 vertical stiffness), and (b) when both leaves pass their straight shape the weld's
@@ -158,9 +158,10 @@ def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True, axia
         "modes": {"count": 3},
         "output": {"nodes": ["S", "T1"]},
         "seat": {"seat_node": "S", "spring": "stops", "occupant_node": "S", "occupant_kg": float(occupant_kg),
-                 "title": title, "rigid": rigid, **seat_extra,
+                 "title": title,
                  "source": "thesis section 5.2.3, table 5.3, eq. 5.1-5.9 (laminate); geometry our choice, "
-                           "see sms_mj/seats/leaf.py"},
+                           "see sms_mj/seats/leaf.py",
+                 "mujoco": {"rigid": rigid, **seat_extra}},
     }
 
 

@@ -39,5 +39,8 @@ def dumps(doc, *, header=""):
             for item in v:
                 out += ["", f"[[{k}]]"] + [f"{kk} = {_value(x)}" for kk, x in item.items()]
         elif isinstance(v, dict):
-            out += ["", f"[{k}]"] + [f"{kk} = {_value(x)}" for kk, x in v.items()]
+            out += ["", f"[{k}]"] + [f"{kk} = {_value(x)}" for kk, x in v.items() if not isinstance(x, dict)]
+            for kk, sub in v.items():  # one level of sub-tables: [k.kk]
+                if isinstance(sub, dict):
+                    out += ["", f"[{k}.{kk}]"] + [f"{k3} = {_value(x)}" for k3, x in sub.items()]
     return "\n".join(out) + "\n"

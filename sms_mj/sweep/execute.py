@@ -40,17 +40,17 @@ def write_run(out, rows, run_row):
     import pyarrow.parquet as pq
 
     d = Path(out) / "runs"
-    name = f"run-{run_row['run']:05d}"
-    table = pa.Table.from_pylist(rows) if rows else pa.table({"run": pa.array([], pa.int64())})
+    name = f"run-{run_row.run:05d}"
+    table = pa.Table.from_pylist([r.to_dict() for r in rows]) if rows else pa.table({"run": pa.array([], pa.int64())})
     atomic_write(d / f"{name}.parquet", lambda p: pq.write_table(table, p))
-    row = json.dumps({k: v for k, v in run_row.items() if k != "wall_s"}, sort_keys=True)
+    row = json.dumps({k: v for k, v in run_row.to_dict().items() if k != "wall_s"}, sort_keys=True)
     atomic_write(d / f"{name}.json", lambda p: p.write_text(row))
 
 
 def _worker(spec, run, out):
     rows, run_row = run_one(spec, run)
     write_run(out, rows, run_row)
-    return run_row["run"], len(rows), run_row["wall_s"]
+    return run_row.run, len(rows), run_row.wall_s
 
 
 def done_runs(out):
@@ -95,8 +95,15 @@ def execute(spec, out, todo, executor, *, in_flight, progress=None):
     return n_imp
 
 
-def run_sweep(spec, out, *, workers=None, scheduler=None, progress=True):
-    """Run the missing runs of ``spec`` into directory ``out``; returns the summary dict."""
+def run_sweep(spec, out, *, workers=None, scheduler=None, progress=True, stepping="reference"):
+    """Run the missing runs of ``spec`` into directory ``out``; returns the summary dict.
+    ``stepping``: the engine's time-step path (:func:`sms_mj.engine.simulate.simulate`)."""
+    from sms_mj.engine.simulate import STEPPING
+    from sms_mj.errors import InputError
+
+    if stepping not in STEPPING:
+        raise InputError(f"stepping {stepping!r}: accepted {', '.join(STEPPING)}")
+    spec = {**spec, "stepping": stepping}
     out = Path(out)
     done = done_runs(out)
     todo = [r for r in spec["runs"] if r["run"] not in done]

@@ -18,9 +18,88 @@ from sms_mj import G
 from sms_mj.sweep.sources import deck_source
 from sms_mj.sweep.spec import build_model
 
+from dataclasses import dataclass, field, fields
+
 PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
 # sea-state statistics carried into each run row (:meth:`sms_mj.waves.seastate.SeaState.to_dict`)
 SEA_STATS = ("threshold_g", "a_mean_g", "encounters", "a1_3_g", "a1_100_g", "dose_share_below_threshold")
+
+
+class _Row:
+    """A frozen result row: ``to_dict()`` is its Parquet/JSON row; ``row["key"]`` reads it."""
+
+    def to_dict(self) -> dict:
+        out = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if "flatten" in f.metadata:
+                out.update({f"{f.metadata['flatten']}{k}": x for k, x in v.items()})
+            elif not (f.metadata.get("optional") and v is None):
+                out[f.name] = v
+        return out
+
+    def __getitem__(self, key):
+        return self.to_dict()[key]
+
+    def get(self, key, default=None):
+        return self.to_dict().get(key, default)
+
+
+@dataclass(frozen=True)
+class ImpactRow(_Row):
+    """One impact of a run (a row of ``impacts.parquet``).  Peaks in g (seat: absolute, in
+    deck axes, as simulated), times s, lengths m; ``bottoming_events``: entries into the
+    main spring's hard zone at its short end within the impact's span; ``settled``: the
+    window's seat was at rest at its end."""
+
+    run: int
+    impact: int
+    t_s: float
+    deck_peak_g: float
+    duration_ms: float
+    seat_peak_g: float
+    transmissibility: float
+    dri: float
+    min_spring_length_m: float
+    max_spring_length_m: float
+    bottoming_events: int
+    settled: bool
+
+
+_OPT = {"optional": True}
+
+
+@dataclass(frozen=True)
+class RunRow(_Row):
+    """One run (a row of ``runs.parquet`` and ``runs/run-NNNNN.json``): its design point
+    (``param_*``, ``sea_*``), the sea's statistics, the per-impact aggregates and the exposure
+    metrics of the whole seat record (ISO 2631-1 a_w, VDV and A(8) on z; ISO 2631-5 S_ed, R
+    and the modified R and probability; None without impacts)."""
+
+    run: int
+    seed: int
+    repeat: int
+    params: dict = field(metadata={"flatten": "param_"})
+    sea: dict = field(metadata={"flatten": "sea_"})
+    impacts: int = 0
+    impact_rate_per_min: float = 0.0
+    a1_10_g: float = 0.0
+    sea_stats: dict = field(default_factory=dict, metadata={"flatten": ""})
+    warnings: list = field(default_factory=list)
+    bottoming_rate: float = 0.0
+    max_seat_peak_g: float = 0.0
+    unsettled_windows: int = 0
+    simulated_s: float = 0.0
+    dt_s: float | None = None
+    stepping: str = "reference"
+    aw_z: float | None = field(default=None, metadata=_OPT)
+    vdv_z: float | None = field(default=None, metadata=_OPT)
+    a8: float | None = field(default=None, metadata=_OPT)
+    Sed_MPa: float | None = field(default=None, metadata=_OPT)
+    R: float | None = field(default=None, metadata=_OPT)
+    R_modified: float | None = field(default=None, metadata=_OPT)
+    probability_modified: float | None = field(default=None, metadata=_OPT)
+    wall_s: float = 0.0
 
 
 def _windows(times, durations, ffs, duration_s):
@@ -74,7 +153,8 @@ def run_one(spec, run):
         t = np.arange(w0, min(w1 + 4.0 * EXTEND_S, duration), 1.0 / fs)
         az = source.signal(t, idx)
         res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False,
-                       stop=settled_now, stop_after=max(0.0, min(w1, duration) - w0))
+                       stop=settled_now, stop_after=max(0.0, min(w1, duration) - w0),
+                       stepping=spec.get("stepping", "reference"))
         L = res.lengths[:, res.element_names.index(spring)]
         at_rest = settled(res.seat_rel_vel[-1], L[-1])
         simulated += float(res.t[-1])
@@ -89,29 +169,31 @@ def run_one(spec, run):
         for n, i in enumerate(idx):
             m = (tt >= bounds[n]) & (tt < bounds[n + 1])
             ps, pd = float(seat[m].max()), float(deck[m].max())
-            rows.append({"run": run["run"], "impact": int(i), "t_s": float(times[i]),
-                         "deck_peak_g": pd / G, "duration_ms": float(durs[i] * 1000),
-                         "seat_peak_g": ps / G, "transmissibility": ps / pd if pd > 0 else float("nan"),
-                         "dri": float(max(dri_t[m].max(), 0.0)),
-                         "min_spring_length_m": float(L[m].min()), "max_spring_length_m": float(L[m].max()),
-                         "bottoming_events": int(sum(1 for e in res.events if e["kind"] == "hard" and e["end"] == "short"
-                                                     and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
-                         "settled": at_rest})
-    run_row = {"run": run["run"], "seed": run["seed"], "repeat": run["repeat"], **{f"param_{k}": v for k, v in run["params"].items()},
-               **{f"sea_{k}": v for k, v in sea.items() if v is not None and k != "units"}, "impacts": len(rows),
-               "impact_rate_per_min": st["impact_rate_per_min"], "a1_10_g": st["a1_10_g"],
-               **{k: st[k] for k in SEA_STATS if k in st}, "warnings": list(st.get("warnings", [])),
-               "bottoming_rate": (sum(r["bottoming_events"] > 0 for r in rows) / len(rows)) if rows else 0.0,
-               "max_seat_peak_g": max((r["seat_peak_g"] for r in rows), default=0.0),
-               "unsettled_windows": sum(not r["settled"] for r in rows), "simulated_s": simulated,
-               "dt_s": float(res.dt) if rows else None}
+            rows.append(ImpactRow(
+                run=run["run"], impact=int(i), t_s=float(times[i]), deck_peak_g=pd / G, duration_ms=float(durs[i] * 1000),
+                seat_peak_g=ps / G, transmissibility=ps / pd if pd > 0 else float("nan"),
+                dri=float(max(dri_t[m].max(), 0.0)), min_spring_length_m=float(L[m].min()),
+                max_spring_length_m=float(L[m].max()),
+                bottoming_events=int(sum(1 for e in res.events if e["kind"] == "hard" and e["end"] == "short"
+                                         and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
+                settled=at_rest))
+    exposure = {}
     if rows:
         rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
         m = metrics(rec, exposure=Exposure(**spec["exposure"]), windows=[(0, len(full_t))]).to_dict()
         i1, i5 = m["iso2631_1"], m["iso2631_5"]
-        run_row.update({"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "Sed_MPa": i5["Sed_MPa"],
-                        "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]})
-    run_row["wall_s"] = time.perf_counter() - t_run
+        exposure = {"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "Sed_MPa": i5["Sed_MPa"],
+                    "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]}
+    run_row = RunRow(
+        run=run["run"], seed=run["seed"], repeat=run["repeat"], params=dict(run["params"]),
+        sea={k: v for k, v in sea.items() if v is not None and k != "units"}, impacts=len(rows),
+        impact_rate_per_min=st["impact_rate_per_min"], a1_10_g=st["a1_10_g"],
+        sea_stats={k: st[k] for k in SEA_STATS if k in st}, warnings=list(st.get("warnings", [])),
+        bottoming_rate=(sum(r.bottoming_events > 0 for r in rows) / len(rows)) if rows else 0.0,
+        max_seat_peak_g=max((r.seat_peak_g for r in rows), default=0.0),
+        unsettled_windows=sum(not r.settled for r in rows), simulated_s=simulated,
+        dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "reference"), **exposure,
+        wall_s=time.perf_counter() - t_run)
     return rows, run_row
 
 
@@ -143,6 +225,6 @@ def rerun_impact(spec, run_id, impact, path):
     az = source.signal(t, [impact])
     model, _ = build_model(spec["model"], run["params"])
     res = simulate(model, DeckExcitation(az=az, t=t - t[0], label=f"run {run_id} impact {impact}"),
-                   duration=float(t[-1] - t[0]))
+                   duration=float(t[-1] - t[0]), stepping=spec.get("stepping", "reference"))
     write_recording(res, path)
     return str(path)

@@ -165,7 +165,7 @@ def test_issue_command_simulate_library_seat_in_both_solvers():
 
 def test_hinge_factor_out_of_range_is_refused(tmp_path):
     doc = leaf.document("seatB", n=4)
-    doc["seat"]["hinge_factor"] = 2.5
+    doc["seat"]["mujoco"]["hinge_factor"] = 2.5
     p = tmp_path / "b.toml"
     p.write_text(dumps(doc))
     r = _cli("simulate", "--seat", str(p), "--json", "--out", str(tmp_path / "o"))
@@ -198,9 +198,9 @@ def test_bad_axial_slide_is_refused(tmp_path, change, needle):
     doc = leaf.document("seatB", n=4)
     for k, v in change.items():
         if v is None:
-            del doc["seat"][k]
+            del doc["seat"]["mujoco"][k]
         else:
-            doc["seat"][k] = v
+            doc["seat"]["mujoco"][k] = v
     p = tmp_path / "b.toml"
     p.write_text(dumps(doc))
     r = _cli("simulate", "--seat", str(p), "--json", "--out", str(tmp_path / "o"))

@@ -33,9 +33,9 @@ Mapping (FEM plane (x, y) → MuJoCo (x, z); a FEM rotation counter-clockwise = 
   Masses are the FEM's lumped ones (ρAℓ/2 at each end node), plus each segment's rotary
   inertia ρAℓ·ℓ²/12 (which the lumped FEM mass lacks; it vanishes as ℓ²).  The guided-beam stiffness
   error is 1/n² for n elements (cantilever: −1/(4n²)); a test measures the order against
-  eq. C.17.  ``[seat] hinge_factor`` scales every hinge (seat B: the correction that makes
-  its chain's linear stiffness exact, :mod:`sms_mj.seats.leaf`); ``[seat] axial_element`` /
-  ``axial_k`` give one segment an axial slide (a closed leaf loop's axial give).  Beams named in ``[seat] rigid`` get no hinge (welded); where a beam meets a bar
+  eq. C.17.  ``[seat.mujoco] hinge_factor`` scales every hinge (seat B: the correction that makes
+  its chain's linear stiffness exact, :mod:`sms_mj.seats.leaf`); ``[seat.mujoco] axial_element`` /
+  ``axial_k`` give one segment an axial slide (a closed leaf loop's axial give).  Beams named in ``[seat.mujoco] rigid`` get no hinge (welded); where a beam meets a bar
   it is pinned.  A beam that closes a loop closes at its end node with a weld (rotation
   continuous there) or a point constraint (pinned); it carries its half-mass at that node,
   as a massless closing body would make the constraint soft.

@@ -5,6 +5,7 @@ See :mod:`sms_mj.models.from_structure` for the mapping and its assumptions.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,6 +44,52 @@ class Members:
     axial: tuple
 
 
+MUJOCO_KEYS = ("rigid", "hinge_factor", "axial_element", "axial_k")
+HINGE_FACTOR = (0.5, 1.5)
+
+
+def mujoco_options(s):
+    """The ``[seat.mujoco]`` table of structure ``s``, checked: (rigid beam names (set),
+    hinge_factor, (axial_element or None, axial_k N/m)).
+
+    * ``rigid = [...]``: beams the compiler welds (a seat frame; the FEM solves them as the
+      stiff beams they are);
+    * ``hinge_factor`` (0.5–1.5, default 1): scales the EI/ℓ hinges of the rigid finite
+      element chains (a discretisation correction, :mod:`sms_mj.seats.leaf`);
+    * ``axial_element`` and ``axial_k`` (together): a beam element whose rigid segment also
+      gets an axial slide of stiffness axial_k, N/m (a closed leaf loop's axial give).
+
+    The FEM passes the table through untouched; InputError names the file, table and key."""
+    where = f"{s.path}, [seat.mujoco]"
+    opts = dict((s.seat or {}).get("mujoco", {}))
+    for k in opts:
+        if k not in MUJOCO_KEYS:
+            raise InputError(f"{where}, key {k!r}: unknown key; accepted {', '.join(MUJOCO_KEYS)}")
+    beams = {nm for g in s.groups if g.type in BEAMS for nm in g.names}
+    rigid = opts.get("rigid", [])
+    if not isinstance(rigid, list) or not all(isinstance(r, str) for r in rigid):
+        raise InputError(f"{where}, key 'rigid': a list of beam element names")
+    unknown = sorted(set(rigid) - beams)
+    if unknown:
+        raise InputError(f"{where}, key 'rigid': {unknown[0]!r} is not a beam element")
+    f = opts.get("hinge_factor", 1.0)
+    lo, hi = HINGE_FACTOR
+    if isinstance(f, bool) or not isinstance(f, (int, float)) or not math.isfinite(f) or not lo <= f <= hi:
+        raise InputError(f"{where}, key 'hinge_factor': {f!r} is outside the accepted range {lo:g}–{hi:g}")
+    if ("axial_element" in opts) != ("axial_k" in opts):
+        key = "axial_element" if "axial_k" in opts else "axial_k"
+        raise InputError(f"{where}, key {key!r}: axial_element and axial_k go together")
+    name, k = opts.get("axial_element"), opts.get("axial_k", 0.0)
+    if name is not None:
+        if name not in beams:
+            raise InputError(f"{where}, key 'axial_element': {name!r} is not a beam element")
+        if name in rigid:
+            raise InputError(f"{where}: axial_element {name!r} is a rigid beam")
+        if isinstance(k, bool) or not isinstance(k, (int, float)) or not math.isfinite(k) or k <= 0:
+            raise InputError(f"{where}, key 'axial_k': {k!r} is out of range: accepted a finite number > 0 N/m")
+    return set(rigid), float(f), (name, float(k))
+
+
 def read_members(s, seat_node) -> Members:
     """The :class:`Members` of structure ``s``; InputError (naming the file, element or node)
     for what the compiler cannot represent."""
@@ -54,11 +101,7 @@ def read_members(s, seat_node) -> Members:
     if not deck:
         raise InputError(f"{where}: no deck node (a node with u and v fixed)")
     X = s.X
-    rigid = set((s.seat or {}).get("rigid", []))
-    hinge_factor = float((s.seat or {}).get("hinge_factor", 1.0))
-    axial = ((s.seat or {}).get("axial_element"), float((s.seat or {}).get("axial_k", 0.0)))
-    if axial[0] is not None and axial[0] in rigid:
-        raise InputError(f"{where}: [seat] axial_element {axial[0]!r} is a rigid beam")
+    rigid, hinge_factor, axial = mujoco_options(s)
     members, tendons = [], []  # members: dict(name, a, b, kind 'bar'|'beam', m, half)
     for g in s.groups:
         for k, nm in enumerate(g.names):
@@ -78,9 +121,6 @@ def read_members(s, seat_node) -> Members:
             else:
                 raise InputError(f"{where}: element {nm!r} of type {g.type!r} has no MuJoCo counterpart yet "
                                  f"(links: {', '.join(LINKS + BEAMS)}; tendons: {', '.join(LAWS)})")
-    unknown = rigid - {mb["name"] for mb in members if mb["beam"]}
-    if unknown:
-        raise InputError(f"{where}: [seat] rigid names {sorted(unknown)[0]!r}, which is not a beam element")
     for i in range(len(nodes)):
         if s.fixed[i, 2] and i not in deck and any(i in (mb["a"], mb["b"]) for mb in members):
             raise InputError(f"{where}: node {nodes[i]!r} fixes its rotation away from the deck; the compiler "

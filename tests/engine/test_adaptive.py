@@ -1,0 +1,95 @@
+"""The adaptive time-step path against the reference path (the fixed step from the stiffest
+law), impact by impact, with and without bottoming, per spring law; and its detector."""
+import numpy as np
+import pytest
+
+import sms_mj
+from sms_mj.engine import adaptive
+from sms_mj.engine.simulate import simulate
+
+# (seat, setting, pulse): gas at 100 % does not bottom under 2 g / 300 ms and bottoms under
+# 8 g / 100 ms; the coil seat (cubic stops) bottoms under both; seat D is the rail principle
+CASES = [("seatA-gas", 100, (2, 300)), ("seatA-gas", 100, (8, 100)), ("seatA-gas", 50, (5, 250)),
+         ("seatA-coil", None, (3, 200)), ("seatD", None, (6, 200))]
+
+
+@pytest.mark.parametrize("seat,setting,pulse", CASES)
+def test_adaptive_matches_reference(seat, setting, pulse):
+    model = sms_mj.load_model(seat, **({"setting_pct": setting} if setting else {}))
+    deck = sms_mj.half_sine(peak_g=pulse[0], duration_ms=pulse[1])
+    ref = simulate(model, deck, record_bodies=False, stepping="reference")
+    ada = simulate(model, deck, record_bodies=False, stepping="adaptive")
+    assert ada.stepping == "adaptive" and ada.steps["large"] > 0 and ada.dt == ref.dt
+    a, b = ref.summary, ada.summary
+    # issue 13's bounds: 1 % (or 0.05 g) on the peak, 0.5 mm on the spring, equal bottoming
+    assert abs(b.peak_seat_accel_g - a.peak_seat_accel_g) <= max(0.01 * a.peak_seat_accel_g, 0.05)
+    assert abs(b.min_spring_length_m - a.min_spring_length_m) <= 5e-4
+    assert abs(b.max_spring_length_m - a.max_spring_length_m) <= 5e-4
+    assert b.bottoming_events == a.bottoming_events
+    if seat.startswith("seatA") and a.bottoming_events:
+        assert ada.steps["small"] > 0  # seat A's stops are too stiff for the large step
+
+
+def test_the_spring_laws_in_the_detector():
+    """Hot near the gas spring's bottoming, not at rest; a legacy law's force jump is hot
+    where the reach of the next step crosses it."""
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    res = simulate(model, None, duration=0.1, record_bodies=False)
+    gas = model.elements.index(next(e for e in model.elements if e.name == "gas"))
+    meff = np.full(len(model.elements), 1.0)
+    L0 = res.lengths[-1].copy()
+    V0 = np.zeros_like(L0)
+    k_rest = adaptive.tangent_stiffness(model.elements[gas], L0[gas:gas + 1], V0[gas:gas + 1])[0]
+    h = 0.9 * 0.3 / np.sqrt(k_rest / meff[gas])  # just inside the bound at rest
+    assert not adaptive.hot(model, L0[None, :], V0[None, :], meff, h)[0]
+    Lb = L0.copy()
+    gp = model.elements[gas].params
+    Lb[gas] = gp["L_pr"] + gp.get("L_br", 0.0) + 0.05 * gp["stroke"]  # 5 % of the stroke left
+    assert adaptive.hot(model, Lb[None, :], V0[None, :], meff, h)[0]
+
+    from sms_mj.models.base import Element, SeatModel
+    from sms_mj.models.base import SLIDE, inertial
+
+    leg = Element("s", "legacy_bottoming", dict(k0=1e4, L0=0.5, L_min=0.3, L_max=0.6, factor=10.0), "a", "b")
+
+    def build(spec, _):
+        b = spec.worldbody.add_body(name="m", pos=[0, 0, 0.45])
+        b.add_joint(name="z", type=SLIDE, axis=[0, 0, 1])
+        inertial(b, 10.0)
+        b.add_site(name="b")
+        spec.worldbody.add_site(name="a")
+
+    m2 = SeatModel("leg", {}, build, [leg], "b")
+    meff2 = np.array([10.0])
+    h2 = 1e-3  # soft stiffness: 1e4 N/m on 10 kg is ω 31.6 rad/s, h·ω = 0.03
+    L = np.array([[0.302], [0.35]])
+    V = np.array([[-2.0], [-2.0]])  # the reach 2|V|h = 4 mm crosses L_min = 0.3 only from 0.302
+    assert adaptive.hot(m2, L, V, meff2, h2).tolist() == [True, False]
+
+
+def test_linear_seat_takes_only_large_steps_and_a_given_dt_is_kept():
+    sdof = sms_mj.load_model("sdof", fn_hz=2.0, zeta=0.3)  # no zones: never hot
+    deck = sms_mj.half_sine(peak_g=4, duration_ms=200)
+    ref = simulate(sdof, deck, stepping="reference")
+    ada = simulate(sdof, deck, stepping="adaptive")
+    assert ada.steps["small"] == 0 and ada.dt_large > ref.dt
+    assert ada.summary.peak_seat_accel_g == pytest.approx(ref.summary.peak_seat_accel_g, rel=1e-3)
+    fixed = simulate(sdof, deck, stepping="adaptive", dt=5e-4)
+    assert fixed.stepping == "reference" and fixed.dt == 5e-4
+
+
+def test_cli_stepping_flag(capsys):
+    import json
+
+    from sms_mj.cli import main
+
+    argv = ["simulate", "--seat", "seatA-gas", "--setting", "100", "--pulse", "half-sine", "--peak-g", "5",
+            "--duration-ms", "250", "--json"]
+    assert main(argv + ["--stepping", "adaptive"]) == 0
+    ada = json.loads(capsys.readouterr().out)
+    assert main(argv) == 0
+    ref = json.loads(capsys.readouterr().out)
+    assert ada["peak_seat_accel_g"] == pytest.approx(ref["peak_seat_accel_g"], rel=0.01)
+    with pytest.raises(SystemExit) as e:
+        main(argv + ["--stepping", "sometimes"])
+    assert e.value.code == 2
