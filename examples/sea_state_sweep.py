@@ -1,5 +1,6 @@
-"""A small seeded sweep: the sdof seat at two natural frequencies, 60 s of FRISC impacts at
-30 kn in 1.0 m seas, one repeat each; the results read back with pyarrow.
+"""A small seeded sweep: the sdof seat at two natural frequencies, 300 s of FRISC impacts at
+35 kn in 1.0 m seas (about 4 impacts above 1.5 g a minute), one repeat each; the results
+read back with pyarrow.
 
 Run: ``python examples/sea_state_sweep.py [OUT]`` (default ``sweeps/example``).  The test
 checks the printed numbers against the Parquet files it reads itself.
@@ -12,8 +13,8 @@ import pyarrow.parquet as pq
 import sms_mj
 
 out = Path(sys.argv[1] if len(sys.argv) > 1 else "sweeps/example")
-spec = {"schema": "sms-mj-sweep/1", "model": "sdof", "duration_s": 60.0, "seed": 7, "design": "grid",
-        "params": {"fn_hz": [1.5, 3.0], "zeta": 0.5}, "sea": {"craft": "frisc", "speed_kn": 30.0, "hs_m": 1.0}}
+spec = {"schema": "sms-mj-sweep/1", "model": "sdof", "duration_s": 300.0, "seed": 7, "design": "grid",
+        "params": {"fn_hz": [1.5, 3.0], "zeta": 0.5}, "sea": {"craft": "frisc", "speed_kn": 35.0, "hs_m": 1.0}}
 summary = sms_mj.run_sweep(spec, out, workers=1)
 impacts = pq.read_table(out / "impacts.parquet")
 peaks = impacts.column("seat_peak_g").to_pylist()

@@ -51,8 +51,9 @@ def run(a):
                        for r in worst]
     text = (f"{s['runs']} runs ({s['runs_this_call']} now), {s['impacts']} impacts, {s['wall_s']:.1f} s, "
             f"{s['impacts_per_s']:.1f} impacts/s; results in {a.out}")
-    for row in s["table"]:
-        text += "\n  " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}" for k, v in row.items())
+    text += "\n" + "\n".join("  " + ln for ln in sweep.summary_lines(s["table"]))
+    if s.get("warnings"):
+        text += "\n" + "\n".join(f"  warning: {w}" for w in s["warnings"])
     text += f"\nplots: {', '.join(str(a.out / p) for p in s['plots'])}"
     if s.get("reruns"):
         text += f"\ntraces (rerun viewer: rerun FILE): {', '.join(s['reruns'])}"

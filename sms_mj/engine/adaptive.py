@@ -1,12 +1,15 @@
 """State-following time steps: a large step where no element is near a stiff zone, the
 reference step where one is (the rule is in :mod:`sms_mj.engine.timestep`).
 
-The run is stepped in chunks with ``mujoco.rollout`` (no Python per step).  A chunk is first
-taken optimistically at the large step h_L; its tendon lengths and rates (sensors) are then
-checked sample by sample with :func:`hot`.  If a sample is hot, the chunk is cut one sample
-before it (the step before the zone), the state is rewound to there and the run goes on at
-the small step h_S in chunks of ``SMALL_CHUNK_S``, until the last sample of a small chunk is
-no longer hot; then it goes back up.  Samples come out at non-uniform times;
+The run is stepped in chunks with ``mujoco.rollout`` (no Python per step).  A chunk is
+taken optimistically at the current step (first the large step h_L); its tendon lengths and
+rates (sensors) are then checked sample by sample with :func:`needed_step`, the step each
+sample's springs need.  If a sample needs less, the chunk is cut one sample before it (the
+step before the zone), the state is rewound to there and the run goes on at the step that
+sample needs, never below the reference step h_S (chunks of ``SMALL_CHUNK_S`` below h_L);
+after an accepted chunk the step becomes what its last sample allows, at most twice the last
+one and up to h_L again; after a cut the chunks start at 8 steps and double (so a wrong
+guess costs little).  Samples come out at non-uniform times;
 :func:`resample` puts them on the uniform grid of h_S (linear interpolation inside the
 large-step stretches: the peak sampling error is about (2π f h_L)²/8, 4e-4 at 10 Hz content
 and h_L = 1 ms).
@@ -22,49 +25,107 @@ from sms_mj.engine import timestep as _timestep
 
 LARGE_CHUNK_S = 0.05  # s: the optimistic chunk (and the cadence of the stop check)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
-PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)  # where within ±2|V|h_L of a sample the stiffness is probed
+PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
+GROWTH = 2  # the step and the chunk grow at most by this factor per accepted chunk
+FIRST_CHUNK = 8  # steps of the first chunk after a cut  # where within ±2|V|h_L of a sample the stiffness is probed
+
+
+_LOOPS = {}
+
+
+def _stiffness_loop(kernel, nparams):
+    """A compiled loop out[i] = |F(L_i + e) − F(L_i − e)|/(2e), e = eps·max(1, |L_i|), over the
+    law's own scalar kernel (the one the native callback calls) with scalar parameters."""
+    key = (kernel, nparams)
+    if key not in _LOOPS:
+        from numba import njit
+
+        ps = ", ".join(f"p{i}" for i in range(nparams))
+        src = (f"def loop(out, L, V, eps, {ps}):\n"
+               f"    for i in range(out.size):\n"
+               f"        e = eps * max(1.0, abs(L[i]))\n"
+               f"        out[i] = abs(kernel(L[i] + e, V[i], {ps}) - kernel(L[i] - e, V[i], {ps})) / (2.0 * e)\n")
+        ns = {"kernel": kernel}
+        exec(src, ns)  # noqa: S102 - generated loop over a fixed parameter count
+        _LOOPS[key] = njit(ns["loop"])
+    return _LOOPS[key]
 
 
 def tangent_stiffness(el, L, V, eps=1e-7):
     """dF/dL of element ``el`` at lengths ``L`` (m) and rates ``V`` (m/s), N/m, shape of L
     (central difference of the law itself; a force jump within ±eps gives a huge value)."""
-    e = eps * np.maximum(1.0, np.abs(L))
-    return np.abs(np.asarray(el.force(L + e, V)) - np.asarray(el.force(L - e, V))) / (2.0 * e)
+    L = np.ascontiguousarray(L, dtype=np.float64)
+    V = np.ascontiguousarray(np.broadcast_to(V, L.shape), dtype=np.float64)
+    p = el.param_tuple()
+    out = np.empty(L.size)
+    _stiffness_loop(el.module.force_kernel, len(p))(out, L.ravel(), V.ravel(), eps, *p)
+    return out.reshape(L.shape)
 
 
-def hot(model, L, V, meff, h_large):
-    """Boolean (n,): the samples at which the large step would be inaccurate.
+class _Checked:
+    """The springs a run must check, prepared once: (index, kernel loop, parameters, m_eff,
+    zone function or None); springs whose largest stiffness allows h_large everywhere, and
+    dampers, are left out."""
 
-    L, V: (n, n_elements) element lengths (m) and rates (m/s).  A sample is hot when, for any
-    spring e, somewhere within ±2|V|h_L of its length (five probes), h_L·√(k_e/m_eff,e) exceeds
-    :data:`~sms_mj.engine.timestep.ACCURATE` (k_e the tangent stiffness), or when a law with a
-    force jump (the legacy bottoming) changes zone within that reach.  Springs whose largest
-    stiffness stays below the bound are never hot."""
+    def __init__(self, model, meff, h_large):
+        acc = _timestep.ACCURATE
+        self.items = []
+        for i, el in enumerate(model.elements):
+            if not el.is_spring or not np.isfinite(meff[i]):
+                continue
+            jumps = getattr(el.module, "force_jump", None) is not None
+            if not jumps and el.max_stiffness() <= meff[i] * (acc / h_large) ** 2:
+                continue
+            p = el.param_tuple()
+            self.items.append((i, _stiffness_loop(el.module.force_kernel, len(p)), p, float(meff[i]),
+                               el.zone if jumps else None))
+
+
+def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
+    """The largest accurate step at each sample, s, shape (n,), clipped to [h_small, h_large].
+
+    L, V: (n, n_elements) element lengths (m) and rates (m/s); h: the step being taken (it sets
+    the reach ±2|V|h probed around each length).  For each spring e: 0.3·√(m_eff,e/k_e), k_e
+    the largest tangent stiffness at five probes within the reach
+    (:data:`~sms_mj.engine.timestep.ACCURATE`); a law with a force jump that changes zone
+    within the reach needs h_small (the reference step, which resolves jumps).  Springs whose
+    largest stiffness allows h_large everywhere are skipped."""
     n = L.shape[0]
-    out = np.zeros(n, dtype=bool)
+    out = np.full(n, float(h_large))
     probes = np.asarray(PROBES)
-    for i, el in enumerate(model.elements):
-        if not el.is_spring or not np.isfinite(meff[i]):
-            continue
-        k_bound = meff[i] * (_timestep.ACCURATE / h_large) ** 2  # k above which h_L is too large
-        jumps = getattr(el.module, "force_jump", None) is not None
-        if not jumps and el.max_stiffness() <= k_bound:
-            continue
-        reach = 2.0 * np.abs(V[:, i]) * h_large
+    acc = _timestep.ACCURATE
+    checked = checked or _Checked(model, meff, h_large)
+    for i, loop, p, me, zone in checked.items:
+        reach = 2.0 * np.abs(V[:, i]) * h
         Lp = (L[:, i][None, :] + probes[:, None] * reach[None, :]).ravel()  # (5n,)
         Vp = np.tile(V[:, i], probes.size)
-        out |= (tangent_stiffness(el, Lp, Vp) > k_bound).reshape(probes.size, n).any(axis=0)
-        if jumps:
-            z = np.asarray(el.zone(Lp)).reshape(probes.size, n)
-            out |= (z != z[probes.size // 2][None, :]).any(axis=0)
-    return out
+        k = np.empty(Lp.size)
+        loop(k, Lp, Vp, 1e-7, *p)
+        k = k.reshape(probes.size, n).max(axis=0)
+        with np.errstate(divide="ignore"):
+            out = np.minimum(out, np.where(k > 0, acc * np.sqrt(me / k), np.inf))
+        if zone is not None:
+            z = np.asarray(zone(Lp)).reshape(probes.size, n)
+            out = np.where((z != z[probes.size // 2][None, :]).any(axis=0), h_small, out)
+    return np.clip(out, h_small, h_large)
+
+
+def hot(model, L, V, meff, h_large, *, h_small=0.0):
+    """Boolean (n,): the samples at which the large step h_L would be inaccurate
+    (:func:`needed_step` < h_L)."""
+    return needed_step(model, L, V, meff, h_large, h_small=h_small, h_large=h_large) < h_large * (1 - 1e-9)
 
 
 def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0):
-    """Step ``m``/``d`` for ``duration`` s by the rule above.
+    """Step ``m``/``d`` for ``duration`` s by the rule above, the step following the state:
+    each chunk is taken at the current step h; the first sample whose :func:`needed_step` is
+    below h cuts it one sample before, and the run goes on from there at the step that sample
+    needs (at least h_small, where nothing is rejected); after an accepted chunk the step
+    becomes what its last sample allows.
 
     Returns (t (N,) s, sensordata (N, nsensordata), qpos (N, nq), small_steps, large_steps):
-    the sensors of the state each step starts from, at that state's time."""
+    the sensors of the state each step starts from, at that state's time; small steps are all
+    those below h_large."""
     from mujoco import rollout
 
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -74,43 +135,45 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     t0 = float(state[0])
     ilen = [ph.sensor_slice(f"{e.name}_length") for e in model.elements]
     irate = [ph.sensor_slice(f"{e.name}_rate") for e in model.elements]
-    n_large = max(1, int(round(LARGE_CHUNK_S / h_large)))
-    n_small = max(1, int(round(SMALL_CHUNK_S / h_small)))
     ts, sds, qps = [], [], []
     counts = {"small": 0, "large": 0}
-    small = False
+    checked = _Checked(model, meff, h_large)
+    h = h_large
+    n_chunk = max(1, int(round(LARGE_CHUNK_S / h_large)))
     end = t0 + duration * (1 + 1e-12)
 
     def lv(sens):
         return (np.stack([sens[:, s] for s in ilen], axis=1), np.stack([sens[:, s] for s in irate], axis=1))
 
     while True:
-        now = float(state[0])
-        left = end - now
-        h = h_small if small else h_large
+        left = end - float(state[0])
         if left < 0.5 * h:
-            break
-        nstep = max(1, min(n_small if small else n_large, int(math.floor(left / h + 0.5))))
+            if left < 0.5 * h_small:
+                break
+            h = max(h_small, left)
+        chunk = LARGE_CHUNK_S if h >= h_large else SMALL_CHUNK_S
+        nstep = max(1, min(n_chunk, int(round(chunk / h)), int(math.floor(left / h + 0.5))))
         m.opt.timestep = h
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
         starts = np.vstack([state[None, :], st[:-1]])  # the state each step starts from
-        keep = nstep
-        if not small:
-            L, V = lv(sens)
-            bad = hot(model, L, V, meff, h_large)
-            if bad.any():
-                keep = max(int(np.argmax(bad)) - 1, 0)  # cut one sample before the first hot one
-                small = True
-        else:
-            L, V = lv(sens[-1:])
-            small = bool(hot(model, L, V, meff, h_large)[0])
+        L, V = lv(sens)
+        need = needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked)
+        bad = need < h * (1 - 1e-9)
+        keep, h_next = nstep, min(float(need[-1]), GROWTH * h)
+        n_chunk = min(GROWTH * n_chunk, 1 << 16)
+        if h > h_small and bad.any():
+            k = int(np.argmax(bad))
+            keep = max(k - 1, 0)  # cut one sample before the first that needs a smaller step
+            h_next = float(need[k])
+            n_chunk = FIRST_CHUNK  # feel the way back up in short chunks
         if keep:
             ts.append(starts[:keep, 0])
             sds.append(sens[:keep])
             qps.append(starts[:keep, 1:1 + m.nq])
-            counts["small" if h == h_small else "large"] += keep
+            counts["large" if h >= h_large else "small"] += keep
         state = st[keep - 1].copy() if keep else starts[0].copy()
+        h = h_next
         if not np.all(np.isfinite(state)):
             break
         if stop is not None and keep and float(state[0]) - t0 >= stop_after and stop(ph, sens[keep - 1]):

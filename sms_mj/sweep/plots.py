@@ -1,5 +1,5 @@
-"""The sweep's plots (PNG): the modified risk and the bottoming rate against the first swept
-parameter per sea state, and the exceedance curve of seat peaks per value of it."""
+"""The sweep's plots (PNG): the modified risk and the bottoming rate against the swept
+parameter, and the exceedance curve of the seat peaks per value of it."""
 from __future__ import annotations
 
 import numpy as np
@@ -7,35 +7,58 @@ import numpy as np
 from sms_mj.io import atomic_write
 
 
-def plots(runs, impacts, out):
-    """Risk and bottoming rate against the first swept parameter per sea state, and the
-    exceedance curve of seat peaks per value of that parameter.  Returns the PNG names."""
+def swept_axes(runs):
+    """(x, lines): the parameter on the x-axis and the keys that tell the lines apart.
+
+    x is the first ``param_*`` key (preferring ``param_setting_pct``) that takes more than
+    one value over the runs; the lines are every other ``param_*`` or ``sea_*`` key that does
+    (none: one line).  Keys with a single value describe the whole sweep, not a line."""
+    keys = sorted({k for r in runs for k in r if k.startswith(("param_", "sea_"))})
+    varied = [k for k in keys if len({str(r.get(k)) for r in runs}) > 1]
+    params = [k for k in varied if k.startswith("param_")]
+    if not params:
+        params = [k for k in keys if k.startswith("param_")]
+    if not params:
+        return None, []
+    x = "param_setting_pct" if "param_setting_pct" in params else params[0]
+    return x, [k for k in varied if k != x]
+
+
+def _label(key, value):
+    return f"{key.split('_', 1)[1]} = {value:g}" if isinstance(value, float) else f"{key.split('_', 1)[1]} = {value}"
+
+
+def plots(runs, impacts, out, exposure=None):
+    """The modified risk and the bottoming rate against the swept parameter (one line per
+    value of the other swept keys), and the exceedance curve of the per-impact seat peaks, one
+    curve per value of the swept parameter (:func:`swept_axes`).  Returns the PNG names."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    pkeys = sorted({k for r in runs for k in r if k.startswith("param_")})
-    skeys = sorted({k for r in runs for k in r if k.startswith("sea_")})
-    if not pkeys or not runs:
+    if not runs:
         return []
-    x = pkeys[0]
+    x, lines = swept_axes(runs)
+    if x is None:
+        return []
     names = []
     from sms_mj.sweep.results import table as summary_table
 
-    table = summary_table(runs)
+    table = summary_table(runs, impacts, exposure)
     for metric, fname, label in (("R_modified", "risk_vs_setting.png", "modified ISO 2631-5 risk factor R"),
                                  ("bottoming_rate", "bottoming_rate.png", "share of impacts that bottom")):
         fig, ax = plt.subplots(figsize=(6, 4))
-        for sea in sorted({tuple(r.get(k) for k in skeys) for r in table}, key=str):
-            pts = sorted((r[x], r[metric]) for r in table if tuple(r.get(k) for k in skeys) == sea
+        for line in sorted({tuple(r.get(k) for k in lines) for r in table}, key=str):
+            pts = sorted((r[x], r[metric]) for r in table if tuple(r.get(k) for k in lines) == line
                          and r.get(metric) is not None)
             if pts:
-                ax.plot(*zip(*pts), "o-", label=", ".join(f"{k[4:]}={v}" for k, v in zip(skeys, sea) if k != "sea_craft"))
-        ax.set_xlabel(x[6:])
+                ax.plot(*zip(*pts), "o-", label=", ".join(_label(k, v) for k, v in zip(lines, line)) or None)
+        ax.set_xlabel(x.split("_", 1)[1])
         ax.set_ylabel(label)
         ax.grid(True)
-        ax.legend(fontsize=7)
+        if lines:
+            ax.legend(fontsize=7)
         _save(fig, out / fname)
         names.append(fname)
     if impacts.num_rows:
@@ -43,9 +66,9 @@ def plots(runs, impacts, out):
         peaks = np.array(impacts.column("seat_peak_g").to_pylist())
         vals = np.array([by_run[r] for r in impacts.column("run").to_pylist()], dtype=object)
         fig, ax = plt.subplots(figsize=(6, 4))
-        for v in sorted(set(vals.tolist()), key=str):
+        for v in sorted(set(vals.tolist()), key=lambda v: (isinstance(v, str), v)):
             pk = np.sort(peaks[vals == v])[::-1]
-            ax.semilogy(pk, np.arange(1, len(pk) + 1) / len(pk), label=f"{x[6:]}={v}")
+            ax.semilogy(pk, np.arange(1, len(pk) + 1) / len(pk), label=_label(x, v))
         ax.set_xlabel("seat peak acceleration [g]")
         ax.set_ylabel("exceedance probability [-]")
         ax.grid(True, which="both")

@@ -1,8 +1,11 @@
 """Gathering a sweep's results: ``impacts.parquet``, ``runs.parquet``, the summary table (per
-design point) and ``summary.json``; the recommendation of a setting."""
+design point: the distribution of the per-impact peaks, the bottoming share with its
+interval, the risk from the dose pooled over the runs with its interval) and
+``summary.json``; the recommendation of a setting."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +34,7 @@ def gather(spec, out, wall, ran, n_imp):
                "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
                "warnings": sorted({w for r in runs for w in r.get("warnings", [])}),
-               "table": table(runs), "plots": plots(runs, impacts, out)}
+               "table": table(runs, impacts, spec.get("exposure")), "plots": plots(runs, impacts, out, spec.get("exposure"))}
     text = json.dumps(summary, indent=2)
     atomic_write(out / "summary.json", lambda p: p.write_text(text))
     return summary
@@ -67,18 +70,126 @@ def recommend(spec, summary, param):
     return out
 
 
-def table(runs):
-    """Mean of the run metrics per design point (parameters and sea state)."""
+PERCENTILES = (50.0, 90.0, 99.0, 99.9)
+BOOTSTRAP = 2000  # resamples of the runs for the confidence intervals (fixed seed: reproducible)
+
+
+def _wilson(k, n, z=1.959964):
+    """Wilson score 95 % interval of a binomial share k/n (None for n = 0)."""
+    if n == 0:
+        return None
+    p = k / n
+    den = 1 + z * z / n
+    mid = (p + z * z / (2 * n)) / den
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
+    return [max(0.0, mid - half), min(1.0, mid + half)]
+
+
+def pooled_sed(sed, seconds):
+    """The daily dose S_ed (MPa) of several records pooled into one exposure: the ISO 2631-5
+    doses are sixth-power sums, D = (Σ A⁶)^⅙, and S_ed scales with (t_d/t_m)^⅙, so
+    S_ed⁶ = Σ_r S_ed,r⁶ t_r / Σ_r t_r (records r of t_r s)."""
+    sed, seconds = np.asarray(sed, float), np.asarray(seconds, float)
+    return float((np.sum(sed ** 6 * seconds) / np.sum(seconds)) ** (1 / 6))
+
+
+def table(runs, impacts=None, exposure=None):
+    """One row per design point (parameters and sea state), over all its runs and impacts.
+
+    * ``impacts``, ``runs``: totals;
+    * ``seat_peak_p50_g`` … ``seat_peak_p99_9_g`` and ``max_seat_peak_g``: the distribution of
+      the per-impact seat peaks over all the point's impacts (``impacts``: the impact rows;
+      without them, the largest of the runs' maxima);
+    * ``bottoming_rate``: bottomed impacts / impacts, with its Wilson 95 % interval
+      ``bottoming_rate_ci95``;
+    * ``Sed_MPa``, ``R``, ``R_modified``, ``probability_modified``: from the dose pooled over
+      the runs (:func:`pooled_sed`: the runs are one exposure of their total duration), not
+      an average of per-run R; ``R_runs``/``R_modified_runs``: the runs' own [min, max];
+      ``R_ci95``/``R_modified_ci95``: a bootstrap over the runs (fixed seed);
+    * ``warnings``: the runs' validity warnings (distinct).
+    ``exposure``: the sweep's ``[exposure]`` dict (default: the case study's)."""
+    from sms_mj.injury.iso2631_5 import Exposure, modified_risk, risk_factor
+
+    ex = Exposure(**(exposure or {}))
     keys = sorted({k for r in runs for k in r if k.startswith(("param_", "sea_"))})
+    peaks_by_run = {}
+    if impacts is not None and impacts.num_rows:
+        for run, pk, b in zip(impacts.column("run").to_pylist(), impacts.column("seat_peak_g").to_pylist(),
+                              impacts.column("bottoming_events").to_pylist()):
+            peaks_by_run.setdefault(run, []).append((pk, b))
     groups = {}
     for r in runs:
         groups.setdefault(tuple(r.get(k) for k in keys), []).append(r)
+    rng = np.random.default_rng(0)
     rows = []
     for key, rs in groups.items():
         row = dict(zip(keys, key))
-        for m in ("impacts", "max_seat_peak_g", "bottoming_rate", "R", "R_modified", "probability_modified"):
-            vals = [r[m] for r in rs if r.get(m) is not None]
-            row[m] = float(np.mean(vals)) if vals else None
-        row["runs"] = len(rs)
+        n_imp = int(sum(r.get("impacts", 0) for r in rs))
+        row["runs"], row["impacts"] = len(rs), n_imp
+        pk = [p for r in rs for p, _ in peaks_by_run.get(r["run"], [])]
+        bot = [b for r in rs for _, b in peaks_by_run.get(r["run"], [])]
+        for q in PERCENTILES:
+            row[f"seat_peak_p{q:g}_g".replace(".", "_")] = float(np.percentile(pk, q)) if pk else None
+        row["max_seat_peak_g"] = float(max(pk)) if pk else max((r.get("max_seat_peak_g", 0.0) for r in rs), default=0.0)
+        if peaks_by_run:
+            k = sum(b > 0 for b in bot)
+            row["bottoming_rate"] = k / len(bot) if bot else 0.0
+            row["bottoming_rate_ci95"] = _wilson(k, len(bot))
+        else:
+            row["bottoming_rate"] = float(np.mean([r["bottoming_rate"] for r in rs]))
+            row["bottoming_rate_ci95"] = None
+        dosed = [r for r in rs if r.get("Sed_MPa") is not None]
+        for m in ("Sed_MPa", "R", "R_modified", "probability_modified"):
+            row[m] = None
+        if dosed:
+            sed = np.array([r["Sed_MPa"] for r in dosed])
+            sec = np.array([r.get("record_s", 1.0) for r in dosed])
+            s_pool = pooled_sed(sed, sec)
+            mod = modified_risk(s_pool, ex)
+            row.update(Sed_MPa=s_pool, R=risk_factor(s_pool, ex), R_modified=mod["R"],
+                       probability_modified=mod["probability"],
+                       R_runs=[min(r["R"] for r in dosed), max(r["R"] for r in dosed)],
+                       R_modified_runs=[min(r["R_modified"] for r in dosed), max(r["R_modified"] for r in dosed)])
+            if len(dosed) > 1:
+                idx = rng.integers(len(dosed), size=(BOOTSTRAP, len(dosed)))
+                boot = (np.sum(sed[idx] ** 6 * sec[idx], axis=1) / np.sum(sec[idx], axis=1)) ** (1 / 6)
+                lo, hi = np.percentile(boot, [2.5, 97.5])
+                row["R_ci95"] = [risk_factor(lo, ex), risk_factor(hi, ex)]
+                row["R_modified_ci95"] = [modified_risk(lo, ex)["R"], modified_risk(hi, ex)["R"]]
+            else:
+                row["R_ci95"] = row["R_modified_ci95"] = None
+        row["warnings"] = sorted({w for r in rs for w in r.get("warnings", [])})
         rows.append(row)
     return rows
+
+
+def summary_lines(table):
+    """The summary table as aligned text with units: the swept keys, impacts, per-impact seat
+    peaks (99th percentile and maximum), bottoming share with its 95 % interval, the pooled R
+    and R_modified with their 95 % intervals over the runs, and the modified probability."""
+    from sms_mj.sweep.plots import swept_axes
+
+    if not table:
+        return ["(no runs)"]
+    x, lines = swept_axes(table)
+    keys = [k for k in [x, *lines] if k]
+
+    def rng(v, fmt):
+        return "–" if v is None else f"{fmt.format(v[0])}–{fmt.format(v[1])}"
+
+    head = [k.split("_", 1)[1] for k in keys] + ["runs", "impacts", "p99 peak g", "max peak g", "bottoming %",
+                                                 "(95 %)", "R", "(95 %)", "R_mod", "(95 %)", "P_mod %"]
+    body = []
+    for r in sorted(table, key=lambda r: tuple(str(r.get(k)) if isinstance(r.get(k), str) else r.get(k) or 0 for k in keys)):
+        ci = r.get("bottoming_rate_ci95")
+        body.append([f"{r[k]:g}" if isinstance(r[k], float) else str(r[k]) for k in keys] + [
+            str(r["runs"]), str(r["impacts"]),
+            "–" if r.get("seat_peak_p99_g") is None else f"{r['seat_peak_p99_g']:.2f}", f"{r['max_seat_peak_g']:.2f}",
+            f"{100 * r['bottoming_rate']:.1f}", rng(None if ci is None else [100 * ci[0], 100 * ci[1]], "{:.1f}"),
+            "–" if r.get("R") is None else f"{r['R']:.3f}", rng(r.get("R_ci95"), "{:.2f}"),
+            "–" if r.get("R_modified") is None else f"{r['R_modified']:.3f}", rng(r.get("R_modified_ci95"), "{:.2f}"),
+            "–" if r.get("probability_modified") is None else f"{100 * r['probability_modified']:.1f}"])
+    w = [max(len(h), *(len(b[i]) for b in body)) for i, h in enumerate(head)]
+    out = ["  ".join(h.rjust(w[i]) for i, h in enumerate(head))]
+    out += ["  ".join(c.rjust(w[i]) for i, c in enumerate(b)) for b in body]
+    return out

@@ -90,6 +90,7 @@ class RunRow(_Row):
     max_seat_peak_g: float = 0.0
     unsettled_windows: int = 0
     simulated_s: float = 0.0
+    record_s: float = 0.0  # s, the seat record's length (the exposure the run's dose stands for)
     dt_s: float | None = None
     stepping: str = "reference"
     aw_z: float | None = field(default=None, metadata=_OPT)
@@ -191,7 +192,7 @@ def run_one(spec, run):
         sea_stats={k: st[k] for k in SEA_STATS if k in st}, warnings=list(st.get("warnings", [])),
         bottoming_rate=(sum(r.bottoming_events > 0 for r in rows) / len(rows)) if rows else 0.0,
         max_seat_peak_g=max((r.seat_peak_g for r in rows), default=0.0),
-        unsettled_windows=sum(not r.settled for r in rows), simulated_s=simulated,
+        unsettled_windows=sum(not r.settled for r in rows), simulated_s=simulated, record_s=len(full_t) / fs,
         dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "reference"), **exposure,
         wall_s=time.perf_counter() - t_run)
     return rows, run_row

@@ -7,6 +7,7 @@ import sys
 import time
 
 import pyarrow.parquet as pq
+import numpy as np
 import pytest
 
 from sms_mj import G, sweep
@@ -196,3 +197,92 @@ def test_library_seat_sweep_and_embedded_default(tmp_path, capsys, monkeypatch):
     assert out["runs"] == 6 and out["reruns"]  # 3 settings × 2 repeats and (tmp_path / out["reruns"][0]).is_file()
     assert (tmp_path / "sweeps" / "default" / "runs.parquet").is_file()
     assert {r["param_setting_pct"] for r in out["table"]} == {50.0, 100.0, 150.0}
+
+
+def test_plots_vary_what_the_sweep_varies(tmp_path, monkeypatch):
+    """The default sweep varies the setting at one occupant mass: the setting is on the x-axis,
+    one line (no legend of constants), one exceedance curve per setting; a second swept key
+    (speed) makes one line per value."""
+    import pyarrow as pa
+
+    from sms_mj.sweep import plots as P
+
+    runs = [{"run": i, "param_setting_pct": s, "param_occupant_kg": 70.0, "sea_craft": "frisc", "sea_speed_kn": v,
+             "Sed_MPa": 0.1 + s / 1000 + v / 1000, "record_s": 60.0, "bottoming_rate": 0.0, "impacts": 3,
+             "max_seat_peak_g": 2.0, "R": 1.0, "R_modified": 1.0}
+            for i, (s, v) in enumerate((s, v) for s in (50.0, 100.0, 150.0) for v in (30.0, 35.0))]
+    imp = pa.table({"run": [r["run"] for r in runs for _ in range(3)],
+                    "seat_peak_g": [float(k) for r in runs for k in range(3)],
+                    "bottoming_events": [0 for r in runs for _ in range(3)]})
+    figs = {}
+    monkeypatch.setattr(P, "_save", lambda fig, path: figs.__setitem__(path.name, fig))
+    one_sea = [r for r in runs if r["sea_speed_kn"] == 35.0]
+    assert P.swept_axes(one_sea) == ("param_setting_pct", [])
+    keep = {r["run"] for r in one_sea}
+    P.plots(one_sea, pa.Table.from_pylist([x for x in imp.to_pylist() if x["run"] in keep]), tmp_path)
+    ax = figs["risk_vs_setting.png"].axes[0]
+    assert ax.get_xlabel() == "setting_pct" and len(ax.lines) == 1
+    assert list(ax.lines[0].get_xdata()) == [50.0, 100.0, 150.0]
+    want = {r["param_setting_pct"]: r["R_modified"] for r in sweep.table(one_sea)}  # pooled, per setting
+    assert list(ax.lines[0].get_ydata()) == [want[x] for x in (50.0, 100.0, 150.0)]
+    assert want[50.0] < want[100.0] < want[150.0]  # the synthetic doses rise with the setting
+    assert [ln.get_label() for ln in figs["exceedance.png"].axes[0].lines] == [
+        "setting_pct = 50", "setting_pct = 100", "setting_pct = 150"]
+    assert P.swept_axes(runs) == ("param_setting_pct", ["sea_speed_kn"])
+    P.plots(runs, imp, tmp_path)
+    labels = [ln.get_label() for ln in figs["risk_vs_setting.png"].axes[0].lines]
+    assert labels == ["speed_kn = 30", "speed_kn = 35"]
+
+
+def test_pooled_dose_equals_the_dose_of_the_joined_record():
+    """R of a design point comes from the dose pooled over its runs: the ISO 2631-5 daily dose
+    of two seat records pooled (sweep.pooled_sed) equals that of the one record made by joining
+    them, computed here by the injury metrics directly."""
+    from sms_mj.injury import Exposure
+    from sms_mj.injury.iso2631_5 import iso2631_5_2004
+    from sms_mj.injury.records import SeatRecord
+
+    fs = 160.0 * 4
+    rng = np.random.default_rng(3)
+
+    def record(seconds, shocks):
+        t = np.arange(0.0, seconds, 1 / fs)
+        az = np.zeros_like(t)
+        for t0, pk in zip(rng.uniform(2, seconds - 2, shocks), rng.uniform(2, 6, shocks)):
+            on = (t >= t0) & (t <= t0 + 0.15)
+            az[on] += pk * G * np.sin(np.pi * (t[on] - t0) / 0.15)
+        return t, az
+
+    ex = Exposure()
+    (t1, a1), (t2, a2) = record(60.0, 5), record(100.0, 12)
+    r1 = SeatRecord(t1, {"az": a1})
+    r2 = SeatRecord(t2, {"az": a2})
+    s1, s2 = (iso2631_5_2004(r, ex)[0]["Sed_MPa"] for r in (r1, r2))
+    joined = SeatRecord(np.arange(t1.size + t2.size) / fs, {"az": np.concatenate([a1, a2])})
+    s12 = iso2631_5_2004(joined, ex)[0]["Sed_MPa"]
+    assert sweep.pooled_sed([s1, s2], [r1.duration, r2.duration]) == pytest.approx(s12, rel=2e-3)
+
+
+def test_summary_table_is_over_impacts_and_pooled(tmp_path):
+    """max_seat_peak_g is the largest impact of the design point (not a mean of run maxima),
+    the percentiles are over all its impacts, the bottoming share is over its impacts, R comes
+    from the pooled dose and lies within the runs' spread, and the text table shows them."""
+    import pyarrow.parquet as pq
+
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 40.0, "seed": 2, "repeats": 3,
+                        "params": {"fn_hz": 2.0, "zeta": 0.3}, "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}})
+    s = sweep.run_sweep(spec, tmp_path / "o", workers=1, progress=False)
+    (row,) = s["table"]
+    imp = pq.read_table(tmp_path / "o" / "impacts.parquet").to_pylist()
+    runs = pq.read_table(tmp_path / "o" / "runs.parquet").to_pylist()
+    peaks = [r["seat_peak_g"] for r in imp]
+    assert row["runs"] == 3 and row["impacts"] == len(imp) > 5
+    assert row["max_seat_peak_g"] == max(peaks)
+    assert row["seat_peak_p50_g"] == pytest.approx(float(np.percentile(peaks, 50)))
+    assert row["bottoming_rate"] == sum(r["bottoming_events"] > 0 for r in imp) / len(imp)
+    lo, hi = row["R_runs"]
+    assert lo <= row["R"] <= hi and row["R_ci95"][0] <= row["R"] <= row["R_ci95"][1]
+    sed = [r["Sed_MPa"] for r in runs]
+    assert row["Sed_MPa"] == pytest.approx((np.mean(np.array(sed) ** 6)) ** (1 / 6), rel=1e-9)  # equal run lengths
+    text = "\n".join(sweep.summary_lines(s["table"]))
+    assert "p99 peak g" in text and f"{row['R']:.3f}" in text
