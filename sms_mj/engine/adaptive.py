@@ -2,14 +2,14 @@
 reference step where one is (the rule is in :mod:`sms_mj.engine.timestep`).
 
 The run is stepped in chunks with ``mujoco.rollout`` (no Python per step).  A chunk is
-taken optimistically at the current step (first the large step h_L); its tendon lengths and
-rates (sensors) are then checked sample by sample with :func:`needed_step`, the step each
-sample's springs need.  If a sample needs less, the chunk is cut one sample before it (the
-step before the zone), the state is rewound to there and the run goes on at the step that
-sample needs, never below the reference step h_S (chunks of ``SMALL_CHUNK_S`` below h_L);
-after an accepted chunk the step becomes what its last sample allows, at most twice the last
-one and up to h_L again; after a cut the chunks start at 8 steps and double (so a wrong
-guess costs little).  Samples come out at non-uniform times;
+taken optimistically at the large step h_L; its tendon lengths and rates (sensors) are then
+checked sample by sample with :func:`needed_step`, the step each sample's springs need.  If
+a sample needs less than h_L, the chunk is cut one sample before it (the step before the
+zone), the state is rewound to there and the run goes on at the reference step h_S until a
+chunk ends on a sample that allows h_L again (at h_L's reach); after a cut the chunks start
+at 8 steps and double, so a wrong guess costs little.  (Stepping at the intermediate step a
+hot sample needs was measured too: no faster on the default sweep, and 2 of 106 impacts
+moved by up to 3.2 % against the reference, so the small step is the reference step.)  Samples come out at non-uniform times;
 :func:`resample` puts them on the uniform grid of h_S (linear interpolation inside the
 large-step stretches: the peak sampling error is about (2π f h_L)²/8, 4e-4 at 10 Hz content
 and h_L = 1 ms).
@@ -157,16 +157,20 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
         starts = np.vstack([state[None, :], st[:-1]])  # the state each step starts from
-        L, V = lv(sens)
-        need = needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked)
-        bad = need < h * (1 - 1e-9)
-        keep, h_next = nstep, min(float(need[-1]), GROWTH * h)
+        L, V = lv(sens if h > h_small else sens[-1:])
+        bad = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked) < h * (1 - 1e-9)
+               if h > h_small else None)
+        keep = nstep
         n_chunk = min(GROWTH * n_chunk, 1 << 16)
-        if h > h_small and bad.any():
-            k = int(np.argmax(bad))
-            keep = max(k - 1, 0)  # cut one sample before the first that needs a smaller step
-            h_next = float(need[k])
+        if bad is not None and bad.any():
+            keep = max(int(np.argmax(bad)) - 1, 0)  # cut one sample before the first that needs a smaller step
+            h_next = h_small
             n_chunk = FIRST_CHUNK  # feel the way back up in short chunks
+        elif h > h_small:
+            h_next = h
+        else:  # back up to h_L once the last sample allows it at h_L's reach
+            up = needed_step(model, L, V, meff, h_large, h_small=h_small, h_large=h_large, checked=checked)
+            h_next = h_large if up[0] >= h_large * (1 - 1e-9) else h_small
         if keep:
             ts.append(starts[:keep, 0])
             sds.append(sens[:keep])
