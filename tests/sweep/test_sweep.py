@@ -113,6 +113,8 @@ def test_windows_merge_close_impacts():
     ('schema = "sms-mj-sweep/1"\nduration_s = 1.0\n', "duration_s"),
     ('schema = "sms-mj-sweep/1"\n[params]\nfn_hz = -2.0\n', "fn_hz"),
     ('schema = "sms-mj-sweep/1"\n[sea]\nwind = 3\n', r"\[sea\], key 'wind'"),
+    ('schema = "sms-mj-sweep/1"\n[sea]\nhs_m = nan\n', r"\[sea\]: hs_m = nan: accepted 0 < hs_m"),
+    ('schema = "sms-mj-sweep/1"\n[sea]\nthreshold_g = -1.0\n', r"\[sea\]: threshold_g = -1"),
     ('schema = "sms-mj-sweep/1"\nmodel = "seatA-gas"\n[params]\nfn_hz = 2.0\n', "a library seat takes setting_pct, occupant_kg"),
     ('schema = "sms-mj-sweep/1"\nmodel = "seatA-gas"\n[params]\nsetting_pct = 300.0\n', "setting_pct.*0–200"),
 ])
