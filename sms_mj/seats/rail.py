@@ -8,8 +8,8 @@ other value is our choice, stated here and in the seat README:
 * gas cylinder between the deck node R and S: bore 50 mm (A0 = 0.001963 m², as seat A's),
   dead length L_pr = 0.25 m, γ = 1.4, δ = 0.05, extension stop k_stop = 3.6e5 N/m
   (δ_stop = 0.05); p0 from the setting (see :mod:`fem_reference.seat`);
-* the cylinder's orifice damping as a linear damper c = 800 N·s/m in parallel (a damping
-  ratio of about 0.25 for 88 kg at the 100 % setting's ≈ 2 Hz);
+* the cylinder's orifice damping as a linear damper c = 800 N·s/m in parallel (seat D with the
+  file's 70 kg at 100 %: f_n = 1.20 Hz, ζ = 0.60, linearised: ``sms-mj modes --seat seatD``);
 * masses: carriage and seat 18 kg at S, occupant at S; cylinder 2 kg, half at S.
 """
 from __future__ import annotations

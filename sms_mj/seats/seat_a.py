@@ -51,8 +51,8 @@ Springs:
   oscillations die out between the impacts, which an undamped model cannot do (undamped, the
   seat bounces on its stops through the whole record, and MuJoCo and the FEM, each converged
   in its step, part after ~2 s: differences grow from 1 µm to 1 mm in 2 s, a chaotic
-  regime).  The seat's damper is therefore included, the coil seat's c = 1500 N·s/m (ζ ≈ 0.13
-  at the 0 % setting); remove the ``damper`` element from a copy of the file for the undamped
+  regime).  The seat's damper is therefore included, the coil seat's c = 1500 N·s/m (ζ = 0.098
+  at the 0 % setting with 70 kg, linearised: ``sms-mj modes --seat seatA-gas --setting 0``); remove the ``damper`` element from a copy of the file for the undamped
   seat.
 * coil (values not in the thesis; our choices, stated in the seat README): k = 2.0e4 N/m,
   chosen so that the preloaded seat bottoms under the first and third impacts of table 4.1
