@@ -80,7 +80,7 @@ def read_record(path: str | Path, *, units: str = "si") -> DeckExcitation:
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration: float | None = None, dt: float | None = None,
              integrator: str = "RK4", lowpass_hz: float | None = None, record_bodies: bool = True,
-             stepping: str = "reference"):
+             stepping: str = "reference", allow_large: bool = False):
     """Run ``model`` (from :func:`load_model`) on ``deck`` from its unloaded rest state.
 
     Parameters
@@ -102,6 +102,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration: float | Non
     stepping
         ``"reference"`` (default): the step from the stiffest element throughout;
         ``"adaptive"``: a large step away from stiff zones (:mod:`sms_mj.engine.adaptive`).
+    allow_large
+        Run even past 2e7 steps or 4 GiB of results (refused otherwise, with the estimate).
 
     Returns
     -------
@@ -116,7 +118,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration: float | Non
     if lowpass_hz is not None:
         _check_positive("lowpass_hz", lowpass_hz, "Hz")
     return _simulate(model, deck, duration=duration, dt=dt, integrator=integrator, lowpass_hz=lowpass_hz,
-                     record_bodies=record_bodies, stepping=stepping)
+                     record_bodies=record_bodies, stepping=stepping, allow_large=allow_large)
 
 
 @dataclass(frozen=True)

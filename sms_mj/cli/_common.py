@@ -146,6 +146,7 @@ FLAGS = {
     "impacts": "--impacts", "speed_kn": "--speed-kn", "hs_m": "--hs-m", "tp_s": "--tp-s", "duration_s": "--duration-s",
     "threshold_g": "--threshold-g", "heading_deg": "--heading-deg", "p_slam": "--p-slam", "a_mean_g": "--a-mean-g",
     "lift_g": "--lift-g", "lift_s": "--lift-s", "duration": "--duration", "craft": "--craft", "seed": "--seed",
+    "allow_large=True": "--allow-large",
 }
 _FLAG_RE = None
 
@@ -161,4 +162,5 @@ def flag_message(err, args=None):
         names = "|".join(sorted(map(re.escape, FLAGS), key=len, reverse=True))
         value = r"(?=[-+\d.'\"\[]|nan|inf|None|True|False|<)"  # a value follows: a number, a quoted text, …
         _FLAG_RE = re.compile(rf"(^|, |; |with |use |and )({names})(?: = |=| ){value}")
-    return _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]} ", str(err))
+    msg = _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]} ", str(err))
+    return msg.replace("allow_large=True (--allow-large)", "--allow-large")

@@ -23,6 +23,8 @@ def register(sub):
     s.add_argument("--duration", type=float, help="simulated time, s")
     s.add_argument("--dt", type=float, help="time step, s (default: from the stiffest element)")
     s.add_argument("--integrator", default="RK4", help="RK4 (default), euler, implicitfast, implicit")
+    s.add_argument("--allow-large", action="store_true",
+                   help="run even past 2e7 steps or 4 GiB of results (refused otherwise, with the estimate)")
     s.add_argument("--stepping", choices=("reference", "adaptive"), default="reference",
                    help="reference (default): the step from the stiffest element throughout; adaptive: a large step "
                         "away from stiff zones (sms_mj.engine.adaptive)")
@@ -46,7 +48,7 @@ def run(a):
     model = _build_model(a)
     deck = _deck(a, model)
     res = simulate(model, deck, duration=a.duration, dt=a.dt, integrator=a.integrator, lowpass_hz=a.lowpass_hz,
-                   stepping=a.stepping)
+                   stepping=a.stepping, allow_large=a.allow_large)
     s = res.summary.to_dict()
     s["model"] = model.name
     if getattr(a, "seat", None) is not None:

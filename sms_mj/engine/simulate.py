@@ -240,11 +240,30 @@ def _events(model, t, zones):
 
 
 STEPPING = ("adaptive", "reference")
+# the work a run may ask for without ``allow_large``: steps of the fixed step, and the memory
+# of its result arrays (sensor data, positions, bodies, element histories), bytes
+MAX_STEPS = 20_000_000
+MAX_BYTES = 4 * 2 ** 30
+STEP_COST_S = 15e-6  # s per RK4 step of a library seat with the native callback (bench), for the estimate
+
+
+def check_work(model, m, *, duration, h, record_bodies, allow_large=False):
+    """Refuse, before anything is allocated, a run whose step count or memory exceeds
+    MAX_STEPS / MAX_BYTES (InputError with the estimate and the way to ask for it anyway)."""
+    n = duration / h + 1
+    per_step = 8 * (m.nsensordata + m.nq + (3 * m.nbody if record_bodies else 0) + 6 + 4 * len(model.elements))
+    need = n * per_step
+    if allow_large or (n <= MAX_STEPS and need <= MAX_BYTES):
+        return
+    raise InputError(
+        f"a run of {duration:g} s at dt {h:.3g} s is {n:.3g} steps and about {need / 2 ** 30:.3g} GiB of results "
+        f"(about {n * STEP_COST_S / 3600:.3g} h): the limits are {MAX_STEPS:.0e} steps and {MAX_BYTES / 2 ** 30:g} GiB; "
+        "shorten the run, take a larger step, or pass allow_large=True (--allow-large) if you mean it")
 
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
              start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
-             initial_qpos=None, stop=None, stop_after=0.0, stepping="reference"):
+             initial_qpos=None, stop=None, stop_after=0.0, stepping="reference", allow_large=False):
     """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
 
     duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
@@ -257,6 +276,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     ``"adaptive"``: the large step where no element is near a stiff zone, that step where one
     is (:mod:`sms_mj.engine.adaptive`), output on the uniform grid of the small step.  A given
     ``dt``, or step loads, mean the reference path.
+    allow_large: run even when the step count or the result memory exceed
+    :data:`MAX_STEPS` / :data:`MAX_BYTES` (refused otherwise, before anything is allocated).
     start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).
     loads: apply the model's step loads from t = 0.  lowpass_hz: optional zero-phase
     Butterworth low-pass of the reported accelerations.  Returns a :class:`Result`.
@@ -288,6 +309,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     if q0 is not None:
         d.qpos[:] = q0
     ph.apply_loads(loads)
+    check_work(model, m, duration=duration, h=h, record_bodies=record_bodies, allow_large=allow_large)
     h_large = None
     if stepping == "adaptive" and dt is None and not np.any(d.xfrc_applied):
         h_large = _timestep.large_step(model, ph, h_small=h, shortest=deck.shortest_feature())

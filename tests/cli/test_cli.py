@@ -78,7 +78,21 @@ BAD = [
     ("simulate --model sdof --fn-hz 10 --dt 0.05", "unstable"),
     ("simulate --model sdof --param spring_length=0.05 --peak-g 10", "collapsed to zero length"),
     ("simulate --model sdof --lowpass-hz 1e6", "Nyquist"),
+    # work bounds, refused before any allocation: 2.2e7 steps; 4e14 steps (a 1e-9 ms pulse); 1e12 steps
+    ("simulate --model sdof --dt 1e-7", "2.2e+07 steps"),
+    ("simulate --model sdof --pulse half-sine --duration-ms 1e-9", "pass --allow-large if you mean it"),
+    ("simulate --model sdof --duration 1e9", "1e+12 steps"),
 ]
+
+
+def test_allow_large_runs_what_the_limit_refuses(monkeypatch, capsys):
+    from sms_mj.engine import simulate as S
+
+    monkeypatch.setattr(S, "MAX_STEPS", 100)  # a 1 ms step over 2.2 s is 2201 steps
+    rc, _, err = run("simulate --model sdof --json".split(), capsys)
+    assert rc == 2 and "2.2e+03 steps" in err
+    rc, out, _ = run("simulate --model sdof --json --allow-large".split(), capsys)
+    assert rc == 0 and json.loads(out)["duration_s"] == pytest.approx(2.2)
 
 
 @pytest.mark.parametrize("args, msg", BAD)
