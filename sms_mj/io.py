@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import os
 from pathlib import Path
 
@@ -42,8 +43,48 @@ def atomic_write(path, write):
     return path
 
 
+def strict_json(obj):
+    """``obj`` with every non-finite float (NaN, ±inf: not JSON) replaced by null, and, beside
+    a dict key that held one, ``<key>_undefined`` naming what it was ("NaN", "Infinity",
+    "-Infinity"); numpy scalars and arrays become plain numbers and lists."""
+    def name(x):
+        return "NaN" if math.isnan(x) else ("Infinity" if x > 0 else "-Infinity")
+
+    def walk(o):
+        if isinstance(o, dict):
+            out = {}
+            for k, v in o.items():
+                v = _plain(v)
+                if isinstance(v, float) and not math.isfinite(v):
+                    out[k], out[f"{k}_undefined"] = None, name(v)
+                else:
+                    out[k] = walk(v)
+            return out
+        if isinstance(o, (list, tuple)):
+            return [walk(_plain(v)) for v in o]
+        o = _plain(o)
+        if isinstance(o, float) and not math.isfinite(o):
+            return None
+        return o
+
+    return walk(obj)
+
+
+def _plain(o):
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, np.generic):
+        return o.item()
+    return o
+
+
+def dumps(obj, **kw):
+    """Strict JSON text of ``obj`` (:func:`strict_json`; ``allow_nan=False`` as a guard)."""
+    return json.dumps(strict_json(obj), allow_nan=False, default=_jsonable, **kw)
+
+
 def write_json(path, obj):
-    return atomic_write(path, lambda p: p.write_text(json.dumps(obj, indent=2, default=_jsonable)))
+    return atomic_write(path, lambda p: p.write_text(dumps(obj, indent=2)))
 
 
 def write_csv(path, header, columns):

@@ -38,6 +38,38 @@ def bad_input_errors():
     return (InputError, InstabilityError, ConvergenceError, StructureError)
 
 
+OUTPUT_DIRS = ("out",)  # argument names of output directories
+OUTPUT_FILES = ("rerun", "lumbar_out")  # argument names of output files
+
+
+def check_output_paths(a):
+    """Refuse, before any work, an output directory that is an existing file, an output file
+    that is an existing directory, and any output inside a file or below a place that cannot
+    be written (InputError naming the flag)."""
+    import os
+    from pathlib import Path
+
+    from sms_mj.errors import InputError
+
+    for name, is_dir in [(n, True) for n in OUTPUT_DIRS] + [(n, False) for n in OUTPUT_FILES]:
+        v = getattr(a, name, None)
+        if v in (None, ""):
+            continue
+        p = Path(v)
+        flag = "--" + name.replace("_", "-")
+        if p.exists() and is_dir and not p.is_dir():
+            raise InputError(f"{flag} {str(p)!r} is an existing file: give a directory")
+        if p.exists() and not is_dir and p.is_dir():
+            raise InputError(f"{flag} {str(p)!r} is an existing directory: give a file path")
+        q = p.parent if not p.exists() else p
+        while not q.exists():
+            q = q.parent
+        if not q.is_dir():
+            raise InputError(f"{flag} {str(p)!r}: {str(q)!r} is a file, so nothing can be written below it")
+        if not os.access(q, os.W_OK | os.X_OK):
+            raise InputError(f"{flag} {str(p)!r}: {str(q)!r} is not writable")
+
+
 def main(argv=None):
     from sms_mj.cli._common import flag_message
 
@@ -50,6 +82,7 @@ def main(argv=None):
     if a.cmd is None:
         a = p.parse_args(["simulate"] + argv)
     try:
+        check_output_paths(a)
         rc = a.func(a)
     except bad_input_errors() as e:
         sys.stderr.write(f"sms-mj: error: {flag_message(e, a)}\n")

@@ -1,7 +1,6 @@
 """Arguments and helpers shared by the commands: model and seat options, deck input, exposure, output."""
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -106,17 +105,11 @@ def _deck(a, model):
 
 def _emit(a, obj, text):
     if a.json:
-        sys.stdout.write(json.dumps(obj, default=_default) + "\n")
+        from sms_mj.io import dumps
+
+        sys.stdout.write(dumps(obj) + "\n")
     else:
         sys.stdout.write(text + "\n")
-
-
-def _default(o):
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(type(o))
 
 
 def _exposure_args(p):

@@ -8,7 +8,6 @@ each run carries its own seed (:mod:`sms_mj.sweep.spec`).
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -16,7 +15,7 @@ from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
 from contextlib import contextmanager
 from pathlib import Path
 
-from sms_mj.io import atomic_write
+from sms_mj.io import atomic_write, dumps
 from sms_mj.sweep.results import gather
 from sms_mj.sweep.run import run_one
 
@@ -43,7 +42,7 @@ def write_run(out, rows, run_row):
     name = f"run-{run_row.run:05d}"
     table = pa.Table.from_pylist([r.to_dict() for r in rows]) if rows else pa.table({"run": pa.array([], pa.int64())})
     atomic_write(d / f"{name}.parquet", lambda p: pq.write_table(table, p))
-    row = json.dumps({k: v for k, v in run_row.to_dict().items() if k != "wall_s"}, sort_keys=True)
+    row = dumps({k: v for k, v in run_row.to_dict().items() if k != "wall_s"}, sort_keys=True)
     atomic_write(d / f"{name}.json", lambda p: p.write_text(row))
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from sms_mj.errors import InputError
-from sms_mj.io import atomic_write
+from sms_mj.io import atomic_write, dumps
 
 
 def gather(spec, out, wall, ran, n_imp):
@@ -35,7 +35,7 @@ def gather(spec, out, wall, ran, n_imp):
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
                "warnings": sorted({w for r in runs for w in r.get("warnings", [])}),
                "table": table(runs, impacts, spec.get("exposure")), "plots": plots(runs, impacts, out, spec.get("exposure"))}
-    text = json.dumps(summary, indent=2)
+    text = dumps(summary, indent=2)
     atomic_write(out / "summary.json", lambda p: p.write_text(text))
     return summary
 

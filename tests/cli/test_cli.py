@@ -138,3 +138,28 @@ def test_blow_up_is_reported_with_a_working_step():
     model = SeatModel("gasseat", {}, build, [gas], "s")
     with pytest.raises(InstabilityError, match="retry with dt"):
         simulate(model, half_sine_deck(peak=60 * G, duration=0.3), duration=0.5, start="reference", dt=1e-3)
+
+
+def test_json_is_strict_with_the_reason_beside_a_null(tmp_path, capsys):
+    """An all-zero record has no crest factor (0/0): the JSON says null and why, never NaN."""
+    p = tmp_path / "zero.csv"
+    p.write_text("t,az\n" + "\n".join(f"{k / 1000:.3f},0" for k in range(3000)))
+    rc, out, _ = run(["metrics", "--record", str(p), "--json"], capsys)
+
+    def refuse(const):
+        raise AssertionError(f"{const} is not JSON")
+
+    z = json.loads(out, parse_constant=refuse)["iso2631_1"]["z"]
+    assert rc == 0 and z["crest_factor"] is None and z["crest_factor_undefined"] == "NaN"
+
+
+@pytest.mark.parametrize("flag, target, msg", [
+    ("--out", "afile", "is an existing file: give a directory"),
+    ("--out", "afile/sub", "is a file, so nothing can be written below it"),
+    ("--rerun", ".", "is an existing directory: give a file path"),
+])
+def test_output_paths_checked_before_any_work(tmp_path, capsys, flag, target, msg):
+    (tmp_path / "afile").write_text("x")
+    rc, out, err = run(["simulate", "--model", "sdof", "--json", flag, str(tmp_path / target)], capsys)
+    assert rc == 2 and out == "" and flag in err and msg in err and err.count("\n") == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
