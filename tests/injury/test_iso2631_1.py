@@ -75,3 +75,31 @@ def test_short_record_refused():
         iso2631_1.health_metrics(rec, hours_per_day=1.0)
     with pytest.raises(InputError, match="hours_per_day"):
         iso2631_1.health_metrics(sine_record(T=2), hours_per_day=25)
+
+
+def test_mtvv_uses_the_1_s_running_window():
+    """A 0.5 s burst of constant weighted acceleration A: with ISO 2631-1's τ = 1 s window
+    (eq. 3.4) the MTVV is A·√(0.5/1); a 2 s window would give A/2."""
+    from sms_mj.injury.iso2631_1 import TAU_S, running_rms
+
+    fs, A = 1000.0, 3.0
+    aw = np.zeros(int(6 * fs))
+    aw[int(2 * fs):int(2.5 * fs)] = A
+    assert TAU_S == 1.0
+    assert running_rms(aw, fs).max() == pytest.approx(A * math.sqrt(0.5), rel=1e-9)
+
+
+def test_axis_mtvv_against_a_running_rms_written_here():
+    """axis_metrics' MTVV on a weighted signal: the 1 s rectangular running r.m.s. computed here
+    from the same weighted signal (a 6 Hz burst of 0.7 s in 8 s)."""
+    from sms_mj.injury.iso2631_1 import axis_metrics
+    from sms_mj.injury.weighting import weight
+
+    fs = 1000.0
+    t = np.arange(0, 8, 1 / fs)
+    a = np.where((t > 3) & (t < 3.7), 4.0 * np.sin(2 * np.pi * 6 * t), 0.0)
+    m = axis_metrics(a, fs, "Wk")
+    aw, fs_w = weight(a, fs, "Wk")  # the weighting may run at its own working rate
+    n = int(round(fs_w))
+    ref = max(math.sqrt(float(np.mean(aw[i - n:i] ** 2))) for i in range(n, aw.size + 1))
+    assert m["mtvv"] == pytest.approx(ref, rel=2e-3)

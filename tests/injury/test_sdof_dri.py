@@ -182,3 +182,32 @@ def test_cdrr_single_axis_is_dri_over_limit():
     ref = closed_form_dri(12 * G, T)
     assert per_axis["az"] == pytest.approx(ref, rel=1e-3)
     assert c == pytest.approx(ref / 15.2, rel=1e-3)
+
+
+# Thesis table 3.4 (Brinkley/IRC models), typed here from the thesis: axis → {sign: (f_n Hz, ζ)}
+TABLE_3_4 = {"ax": {-1: (8.91, 0.040), +1: (10.0, 0.200)}, "ay": {-1: (9.23, 0.070), +1: (9.23, 0.070)},
+             "az": {-1: (7.50, 0.240), +1: (8.42, 0.224)}}
+
+
+def test_irc_models_are_table_3_4():
+    assert dri.IRC_MODELS == TABLE_3_4
+
+
+@pytest.mark.parametrize("axis", ["ax", "az"])
+def test_irc_dri_both_sides_against_ode_solver(axis):
+    """DRI_k = ω_side² δ / g with the side's own ω (eq. 3.21): both extremes of the IRC output,
+    for an input that changes sign, against DOP853 with events written in this test's helper."""
+    neg, pos = TABLE_3_4[axis][-1], TABLE_3_4[axis][+1]
+
+    def u(t):
+        return (8 * G * np.sin(np.pi * t / 0.08) * (t < 0.08) - 3 * G * np.sin(np.pi * (t - 0.2) / 0.1)
+                * ((t > 0.2) & (t < 0.3)))
+
+    fs = 20000.0
+    t = np.arange(0, 0.8, 1 / fs)
+    out = dri.injury_risk_criterion(SeatRecord(t, {axis: u(t)}))
+    tr, xr = _piecewise_reference(lambda s: float(u(np.array(s))), 0.8, neg, pos)
+    w_neg, w_pos = 2 * math.pi * neg[0], 2 * math.pi * pos[0]
+    assert xr.min() < 0 < xr.max()
+    assert out["dri_max"][axis] == pytest.approx(w_pos ** 2 * xr.max() / G, rel=2e-3)
+    assert out["dri_min"][axis] == pytest.approx(w_neg ** 2 * xr.min() / G, rel=2e-3)

@@ -288,3 +288,25 @@ def test_summary_table_is_over_impacts_and_pooled(tmp_path):
     assert row["Sed_MPa"] == pytest.approx((np.mean(np.array(sed) ** 6)) ** (1 / 6), rel=1e-9)  # equal run lengths
     text = "\n".join(sweep.summary_lines(s["table"]))
     assert "p99 peak g" in text and f"{row['R']:.3f}" in text
+
+
+def test_windows_are_extended_until_settled_and_flagged_when_not():
+    """A lightly damped seat rings past a window's nominal end: at ζ = 0.3 every window is
+    extended (more simulated time than the nominal windows) and ends settled; at ζ = 0.02 the
+    4 s of extension are not enough and the windows are flagged."""
+    base = {"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 9,
+            "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}}
+    for zeta, settles in ((0.3, True), (0.02, False)):
+        spec = sweep.parse({**base, "params": {"fn_hz": 1.0, "zeta": zeta, "spring_length": 50.0}})
+        run = spec["runs"][0]
+        src = sweep.deck_source(spec, run)
+        windows = sweep._windows(src.times, src.durations, src.free_fall, src.duration_s)
+        nominal = sum(min(w1, src.duration_s) - w0 for w0, w1, _ in windows)
+        rows, rr = sweep.run_one(spec, run)
+        assert len(rows) >= 2
+        if settles:
+            assert all(r["settled"] for r in rows) and rr["unsettled_windows"] == 0
+            assert rr["simulated_s"] > nominal + 0.5 * len(windows)  # every window was extended
+        else:
+            assert rr["unsettled_windows"] == sum(not r["settled"] for r in rows) > 0
+        assert rr["simulated_s"] <= nominal + 4.0 * sweep.EXTEND_S * len(windows) + 1e-6
