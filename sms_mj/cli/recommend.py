@@ -23,13 +23,4 @@ def run(a):
     s = sweep.run_sweep(spec, a.out, workers=a.workers, progress=not a.json)
     recs = sweep.recommend(spec, s, a.param)
     out = {"sweep": spec["source"], "param": a.param, "recommendations": recs}
-    lines = []
-    for r in recs:
-        where = ", ".join(f"{k.split('_', 1)[1]}={v}" for k, v in r.items() if k.startswith(("param_", "sea_")))
-        if r["setting"] is None:
-            lines.append(f"{where}: no setting avoids bottoming")
-        else:
-            m = r["risk_margin"]
-            lines.append(f"{where}: {a.param} = {r['setting']} (R_mod {r['R_modified']:.3f}, P {100 * r['probability_modified']:.1f} %"
-                         + (f", margin ΔR {m:.3f})" if m is not None else ")"))
-    _emit(a, out, "\n".join(lines))
+    _emit(a, out, "\n".join(sweep.recommendation_lines(recs, a.param)))

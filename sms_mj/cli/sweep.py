@@ -52,6 +52,11 @@ def run(a):
     text = (f"{s['runs']} runs ({s['runs_this_call']} now), {s['impacts']} impacts, {s['wall_s']:.1f} s, "
             f"{s['impacts_per_s']:.1f} impacts/s; results in {a.out}")
     text += "\n" + "\n".join("  " + ln for ln in sweep.summary_lines(s["table"]))
+    x, _ = sweep.swept_axes(s["table"]) if s["table"] else (None, [])
+    if x is not None and x.startswith("param_") and len({r[x] for r in s["table"]}) > 1:
+        s["recommendations"] = sweep.recommend(spec, s, x[6:])
+        text += "\nrecommended (lowest modified risk among the values that never bottomed):\n" + "\n".join(
+            "  " + ln for ln in sweep.recommendation_lines(s["recommendations"], x[6:]))
     if s.get("warnings"):
         text += "\n" + "\n".join(f"  warning: {w}" for w in s["warnings"])
     text += f"\nplots: {', '.join(str(a.out / p) for p in s['plots'])}"

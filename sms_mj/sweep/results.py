@@ -193,3 +193,22 @@ def summary_lines(table):
     out = ["  ".join(h.rjust(w[i]) for i, h in enumerate(head))]
     out += ["  ".join(c.rjust(w[i]) for i, c in enumerate(b)) for b in body]
     return out
+
+
+def recommendation_lines(recs, param):
+    """Text of :func:`recommend`'s answer, one line per group of the other keys (named only
+    where they differ between the groups)."""
+    keys = [k for k in (recs[0] if recs else {}) if k.startswith(("param_", "sea_"))
+            and len({str(r.get(k)) for r in recs}) > 1]
+    lines = []
+    for r in recs:
+        where = ", ".join(f"{k.split('_', 1)[1]}={r[k]}" for k in keys)
+        where = f"{where}: " if where else ""
+        if r["setting"] is None:
+            lines.append(f"{where}no {param} avoids bottoming")
+        else:
+            m = r["risk_margin"]
+            lines.append(f"{where}{param} = {r['setting']:g} (R_mod {r['R_modified']:.3f}, "
+                         f"P {100 * r['probability_modified']:.1f} %"
+                         + (f", margin ΔR {m:.3f} to the next bottoming-free value)" if m is not None else ")"))
+    return lines

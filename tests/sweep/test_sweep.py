@@ -196,7 +196,10 @@ def test_library_seat_sweep_and_embedded_default(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(sweep, "load", short)
     assert main(["sweep", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["runs"] == 6 and out["reruns"]  # 3 settings × 2 repeats and (tmp_path / out["reruns"][0]).is_file()
+    assert out["runs"] == 6 and out["reruns"]  # 3 settings × 2 repeats
+    (rec,) = out["recommendations"]  # the setting recommend would give, for the one sea state
+    ok = [r for r in out["table"] if r["bottoming_rate"] == 0 and r["R_modified"] is not None]
+    assert rec["setting"] == (min(ok, key=lambda r: r["R_modified"])["param_setting_pct"] if ok else None) and (tmp_path / out["reruns"][0]).is_file()
     assert (tmp_path / "sweeps" / "default" / "runs.parquet").is_file()
     assert {r["param_setting_pct"] for r in out["table"]} == {50.0, 100.0, 150.0}
 
