@@ -1,5 +1,8 @@
 """The public Python API (re-exported by :mod:`sms_mj`): load a model, drive it, measure it.
 
+Importing this module does not import MuJoCo (the metrics of a record need none); the
+registry's :func:`sms_mj.load_model` lives in :mod:`sms_mj.models`.
+
 The command line (:mod:`sms_mj.cli`) is a thin layer over these functions: what a command
 prints with ``--json`` is the ``to_dict()`` of the object returned here.  Units: SI inside;
 arguments whose names end in ``_g`` are in g and ``_ms`` in milliseconds, at the edge only.
@@ -15,12 +18,13 @@ import numpy as np
 from sms_mj import G
 from sms_mj.engine.deck import DeckExcitation, HalfSine
 from sms_mj.errors import InputError
-from sms_mj.models import load_model
 from sms_mj.waves.pulses import PULSE_CHANNELS
 
 
-def _check_positive(name, value, unit):
-    if not (isinstance(value, (int, float, np.floating, np.integer)) and math.isfinite(value) and value > 0):
+def check_positive(name, value, unit):
+    """``value`` as a float, or InputError naming ``name`` where it is not a finite number > 0."""
+    if (isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer))
+            or not math.isfinite(value) or value <= 0):
         raise InputError(f"{name} {value!r} is out of range: accepted a finite number > 0 {unit}".rstrip())
     return float(value)
 
@@ -41,8 +45,8 @@ def half_sine(*, peak_g: float, duration_ms: float, channel: str = "heave", star
     """
     if channel not in PULSE_CHANNELS:
         raise InputError(f"channel {channel!r}: accepted {', '.join(PULSE_CHANNELS)}")
-    peak = _check_positive("peak_g", peak_g, "g")
-    dur = _check_positive("duration_ms", duration_ms, "ms") / 1000.0
+    peak = check_positive("peak_g", peak_g, "g")
+    dur = check_positive("duration_ms", duration_ms, "ms") / 1000.0
     ch = PULSE_CHANNELS[channel]
     return DeckExcitation(**{ch: HalfSine(peak * (G if ch != "pitch_acc" else 1.0), dur, float(start_s))})
 
@@ -55,13 +59,13 @@ def composite_pulse(*, peak_g: float, duration_ms: float, lift_g: float | None =
     the sea states' ``LIFT_G``, ``LIFT_S``), sampled at ``fs`` Hz from the start of the free fall."""
     from sms_mj.waves import pulses
 
-    peak = _check_positive("peak_g", peak_g, "g") * G
-    dur = _check_positive("duration_ms", duration_ms, "ms") / 1000.0
-    t_lift = pulses.LIFT_S if lift_s is None else _check_positive("lift_s", lift_s, "s")
+    peak = check_positive("peak_g", peak_g, "g") * G
+    dur = check_positive("duration_ms", duration_ms, "ms") / 1000.0
+    t_lift = pulses.LIFT_S if lift_s is None else check_positive("lift_s", lift_s, "s")
     lift_g = pulses.LIFT_G if lift_g is None else lift_g
     if not (math.isfinite(lift_g) and lift_g >= 0):
         raise InputError(f"lift_g {lift_g!r} is out of range: accepted a finite number ≥ 0 g")
-    fs = _check_positive("fs", fs, "Hz")
+    fs = check_positive("fs", fs, "Hz")
     _, t_ff = pulses.composite_pulse(np.zeros(1), peak=peak, duration=dur, a_lift=lift_g * G, t_lift=t_lift)
     t = np.arange(0.0, t_ff + dur + t_lift + 1.0 / fs, 1.0 / fs)
     a, _ = pulses.composite_pulse(t, peak=peak, duration=dur, a_lift=lift_g * G, t_lift=t_lift, start=t_ff)
@@ -116,7 +120,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration: float | Non
     if deck is None and model.default_pulse is not None:
         deck = half_sine(peak_g=model.default_pulse[0], duration_ms=model.default_pulse[1])
     if lowpass_hz is not None:
-        _check_positive("lowpass_hz", lowpass_hz, "Hz")
+        check_positive("lowpass_hz", lowpass_hz, "Hz")
     return _simulate(model, deck, duration=duration, dt=dt, integrator=integrator, lowpass_hz=lowpass_hz,
                      record_bodies=record_bodies, stepping=stepping, allow_large=allow_large)
 
@@ -166,7 +170,8 @@ def metrics(record_or_result, *, exposure=None, iso2631_5: str = "2004", deck=No
     windows
         The same as sample index pairs [(i0, i1)] of the record (instead of ``impacts``).
     """
-    from sms_mj.engine.simulate import Result
+    import sys
+
     from sms_mj.injury import Exposure as _Exposure
     from sms_mj.injury.records import SeatRecord, read_seat_record
     from sms_mj.injury.report import seat_metrics
@@ -174,7 +179,8 @@ def metrics(record_or_result, *, exposure=None, iso2631_5: str = "2004", deck=No
 
     exposure = exposure or _Exposure()
     deck_series = None
-    if isinstance(record_or_result, Result):
+    engine = sys.modules.get("sms_mj.engine.simulate")  # a Result exists only once the engine is loaded
+    if engine is not None and isinstance(record_or_result, engine.Result):
         res = record_or_result
         rec = SeatRecord(res.t, {"ax": res.seat_acc[:, 0], "az": res.seat_acc[:, 2]}, label="simulated seat")
         deck_series = res.deck["az"]
@@ -230,5 +236,5 @@ def cross_check(seats=None, *, reduced: bool = False) -> list:
     return cross.run_suite(list(seats) if seats else None, reduced=reduced)
 
 
-__all__ = ["load_model", "half_sine", "composite_pulse", "read_record", "simulate", "metrics", "Metrics",
-           "run_sweep", "cross_check", "DeckExcitation", "PULSE_CHANNELS"]
+__all__ = ["half_sine", "composite_pulse", "read_record", "simulate", "metrics", "Metrics",
+           "run_sweep", "cross_check", "DeckExcitation", "PULSE_CHANNELS", "check_positive"]

@@ -99,10 +99,8 @@ def write_csv(path, header, columns):
 
 
 def _jsonable(o):
-    if isinstance(o, (np.floating,)):
-        return float(o)
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(type(o))
+    """``json.dumps`` default: numpy scalars and arrays as plain numbers and lists."""
+    v = _plain(o)
+    if v is o:
+        raise TypeError(type(o))
+    return v

@@ -4,9 +4,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import numpy as np
 
-from sms_mj import G
 from sms_mj.errors import InputError
 
 
@@ -72,14 +70,16 @@ from sms_mj.waves.pulses import PULSE_CHANNELS  # noqa: E402,F401  (the one chan
 
 
 def _check_pulse(a):
-    """--peak-g and --duration-ms must be finite and positive."""
-    for name, v in (("--peak-g", a.peak_g), ("--duration-ms", a.duration_ms)):
-        if not (np.isfinite(v) and v > 0):
-            raise InputError(f"{name} {v!r} is out of range: accepted > 0")
+    """--peak-g and --duration-ms must be finite and positive (the API's check)."""
+    from sms_mj.api import check_positive
+
+    check_positive("peak_g", a.peak_g, "g")
+    check_positive("duration_ms", a.duration_ms, "ms")
 
 
 def _deck(a, model):
-    from sms_mj.engine.deck import HalfSine, DeckExcitation, drop_test_deck
+    from sms_mj.api import half_sine
+    from sms_mj.engine.deck import DeckExcitation, drop_test_deck
     from sms_mj.io import read_record
 
     if a.record is not None and a.pulse is not None:
@@ -93,14 +93,9 @@ def _deck(a, model):
         return DeckExcitation()
     if pulse != "half-sine":
         raise InputError(f"--pulse {pulse!r}: accepted half-sine")
-    _check_pulse(a)
-    hs = HalfSine(a.peak_g * G, a.duration_ms / 1000.0)
-    if a.drop:
-        return drop_test_deck(hs)
-    ch = PULSE_CHANNELS[a.channel]
-    if ch == "pitch_acc":
-        hs = HalfSine(a.peak_g, a.duration_ms / 1000.0)  # rad/s² for pitch
-    return DeckExcitation(**{ch: hs})
+    if a.drop:  # the rig falls and the heave pulse stops it
+        return drop_test_deck(half_sine(peak_g=a.peak_g, duration_ms=a.duration_ms).az)
+    return half_sine(peak_g=a.peak_g, duration_ms=a.duration_ms, channel=a.channel)  # pitch: --peak-g in rad/s²
 
 
 def _emit(a, obj, text):
@@ -139,21 +134,22 @@ FLAGS = {
     "impacts": "--impacts", "speed_kn": "--speed-kn", "hs_m": "--hs-m", "tp_s": "--tp-s", "duration_s": "--duration-s",
     "threshold_g": "--threshold-g", "heading_deg": "--heading-deg", "p_slam": "--p-slam", "a_mean_g": "--a-mean-g",
     "lift_g": "--lift-g", "lift_s": "--lift-s", "duration": "--duration", "craft": "--craft", "seed": "--seed",
-    "allow_large=True": "--allow-large",
+    "allow_large": "--allow-large",
 }
 _FLAG_RE = None
 
 
 def flag_message(err, args=None):
     """The message of a library error with its parameter names spelled as the flags the user
-    typed (``age 130: …`` → ``--age 130: …``): a name is replaced where it starts the
-    message or a clause (after ``, ``, ``; ``, ``with ``) and is followed by its value."""
+    typed (``age 130: …`` → ``--age 130: …``; a switch ``allow_large=True`` → ``--allow-large``):
+    a name is replaced where it starts the message or a clause (after ``, ``, ``; ``,
+    ``with ``, ``use ``, ``and ``, ``pass ``) and is followed by its value."""
     import re
 
     global _FLAG_RE
     if _FLAG_RE is None:
         names = "|".join(sorted(map(re.escape, FLAGS), key=len, reverse=True))
         value = r"(?=[-+\d.'\"\[]|nan|inf|None|True|False|<)"  # a value follows: a number, a quoted text, …
-        _FLAG_RE = re.compile(rf"(^|, |; |with |use |and )({names})(?: = |=| ){value}")
-    msg = _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]} ", str(err))
-    return msg.replace("allow_large=True (--allow-large)", "--allow-large")
+        # a switch (``name=True``) becomes its bare flag; a parameter before its value, the flag and the value
+        _FLAG_RE = re.compile(rf"(^|, |; |with |use |and |pass )({names})(?:(=True\b)|(?: = |=| ){value})")
+    return _FLAG_RE.sub(lambda m: f"{m.group(1)}{FLAGS[m.group(2)]}" + ("" if m.group(3) else " "), str(err))

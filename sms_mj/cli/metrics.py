@@ -37,24 +37,18 @@ def _impact_spans(text):
 
 
 def run(a):
+    from sms_mj.api import metrics
     from sms_mj.injury.records import read_seat_record
-    from sms_mj.injury.report import seat_metrics, summary_text
-    from sms_mj.injury.shock import find_impacts, windows_from_times
+    from sms_mj.injury.report import summary_text
     from sms_mj.io import write_csv, write_json
 
-    exposure = _exposure(a)
     rec = read_seat_record(a.record, units=a.units, accelerometer=a.accelerometer)
-    windows = (windows_from_times(rec.t, _impact_spans(a.impacts)) if a.impacts
-               else find_impacts(rec.get("az"), rec.fs))
-    deck_peak = deck_peaks = None
-    if a.deck:
-        deck = read_seat_record(a.deck, units=a.units, accelerometer=a.accelerometer)
-        dz = np.interp(rec.t, deck.t, deck.get("az"))
-        deck_peak = float(dz.max())
-        deck_peaks = [float(dz[i0:i1].max()) for i0, i1 in windows]
-    m, (tl, lum) = seat_metrics(rec, exposure, iso2631_5=a.iso2631_5, windows=windows,
-                                deck_peak=deck_peak, deck_impact_peaks=deck_peaks)
+    deck = read_seat_record(a.deck, units=a.units, accelerometer=a.accelerometer) if a.deck else None
+    res = metrics(rec, exposure=_exposure(a), iso2631_5=a.iso2631_5, deck=deck,
+                  impacts=_impact_spans(a.impacts) if a.impacts else None)
+    m = res.to_dict()
     if a.lumbar_out:
+        tl, lum = res.lumbar
         z = np.zeros_like(tl)
         write_csv(a.lumbar_out, ["t", "alx", "aly", "alz"], [tl, lum.get("alx", z), lum.get("aly", z), lum["alz"]])
     if a.out:

@@ -26,7 +26,7 @@ from sms_mj.engine import timestep as _timestep
 LARGE_CHUNK_S = 0.05  # s: the optimistic chunk (and the cadence of the stop check)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
 PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
-GROWTH = 2  # the step and the chunk grow at most by this factor per accepted chunk
+GROWTH = 2  # the chunk grows by this factor per accepted chunk
 FIRST_CHUNK = 8  # steps of the first chunk after a cut  # where within ±2|V|h_L of a sample the stiffness is probed
 
 

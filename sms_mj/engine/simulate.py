@@ -258,7 +258,7 @@ def check_work(model, m, *, duration, h, record_bodies, allow_large=False):
     raise InputError(
         f"a run of {duration:g} s at dt {h:.3g} s is {n:.3g} steps and about {need / 2 ** 30:.3g} GiB of results "
         f"(about {n * STEP_COST_S / 3600:.3g} h): the limits are {MAX_STEPS:.0e} steps and {MAX_BYTES / 2 ** 30:g} GiB; "
-        "shorten the run, take a larger step, or pass allow_large=True (--allow-large) if you mean it")
+        "shorten the run, take a larger step, or pass allow_large=True if you mean it")
 
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
@@ -312,11 +312,11 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     check_work(model, m, duration=duration, h=h, record_bodies=record_bodies, allow_large=allow_large)
     h_large = None
     if stepping == "adaptive" and dt is None and not np.any(d.xfrc_applied):
-        h_large = _timestep.large_step(model, ph, h_small=h, shortest=deck.shortest_feature())
+        meff = ph.effective_masses()
+        h_large = _timestep.large_step(model, ph, meff, h_small=h, shortest=deck.shortest_feature())
     if h_large is not None:
         from sms_mj.engine import adaptive
 
-        meff = ph.effective_masses()
         mujoco.mj_resetData(m, d)
         if q0 is not None:
             d.qpos[:] = q0

@@ -147,10 +147,10 @@ def choose(model, physics, *, dt=None, integrator="RK4", h_max=1e-3, shortest=ma
     return float(dt), w, name
 
 
-def large_step(model, physics, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
+def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
     """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
-    would not pay (h_L ≤ LARGE_GAIN·h_small)."""
-    meff = physics.effective_masses()
+    would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
+    (``physics.effective_masses()`` at the starting state)."""
     lam_d = 0.0
     for el, me in zip(model.elements, meff):
         if not el.is_spring and np.isfinite(me):

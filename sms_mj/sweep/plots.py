@@ -28,10 +28,11 @@ def _label(key, value):
     return f"{key.split('_', 1)[1]} = {value:g}" if isinstance(value, float) else f"{key.split('_', 1)[1]} = {value}"
 
 
-def plots(runs, impacts, out, exposure=None):
-    """The modified risk and the bottoming rate against the swept parameter (one line per
-    value of the other swept keys), and the exceedance curve of the per-impact seat peaks, one
-    curve per value of the swept parameter (:func:`swept_axes`).  Returns the PNG names."""
+def plots(runs, impacts, out, table):
+    """The modified risk and the bottoming rate (from ``table``, the summary table of
+    :func:`sms_mj.sweep.results.table`) against the swept parameter (one line per value of the
+    other swept keys), and the exceedance curve of the per-impact seat peaks, one curve per
+    value of the swept parameter (:func:`swept_axes`).  Returns the PNG names."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -43,9 +44,6 @@ def plots(runs, impacts, out, exposure=None):
     if x is None:
         return []
     names = []
-    from sms_mj.sweep.results import table as summary_table
-
-    table = summary_table(runs, impacts, exposure)
     for metric, fname, label in (("R_modified", "risk_vs_setting.png", "modified ISO 2631-5 risk factor R"),
                                  ("bottoming_rate", "bottoming_rate.png", "share of impacts that bottom")):
         fig, ax = plt.subplots(figsize=(6, 4))

@@ -29,12 +29,14 @@ def gather(spec, out, wall, ran, n_imp):
     atomic_write(out / "impacts.parquet", lambda p: pq.write_table(impacts, p))
     runs_table = pa.Table.from_pylist(runs)
     atomic_write(out / "runs.parquet", lambda p: pq.write_table(runs_table, p))
+    rows = table(runs, impacts, spec.get("exposure"))
     summary = {"sweep": spec["source"], "model": spec["model"], "runs": len(runs), "impacts": int(impacts.num_rows),
                "simulated_s": float(sum(r.get("simulated_s", 0.0) for r in runs)),
                "runs_this_call": ran, "impacts_this_call": n_imp, "wall_s": wall,
                "impacts_per_s": n_imp / wall if wall > 0 and n_imp else 0.0,
                "warnings": sorted({w for r in runs for w in r.get("warnings", [])}),
-               "table": table(runs, impacts, spec.get("exposure")), "plots": plots(runs, impacts, out, spec.get("exposure"))}
+               "table": rows}
+    summary["plots"] = plots(runs, impacts, out, rows)
     text = dumps(summary, indent=2)
     atomic_write(out / "summary.json", lambda p: p.write_text(text))
     return summary

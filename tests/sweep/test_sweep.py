@@ -224,7 +224,8 @@ def test_plots_vary_what_the_sweep_varies(tmp_path, monkeypatch):
     one_sea = [r for r in runs if r["sea_speed_kn"] == 35.0]
     assert P.swept_axes(one_sea) == ("param_setting_pct", [])
     keep = {r["run"] for r in one_sea}
-    P.plots(one_sea, pa.Table.from_pylist([x for x in imp.to_pylist() if x["run"] in keep]), tmp_path)
+    imp_one = pa.Table.from_pylist([x for x in imp.to_pylist() if x["run"] in keep])
+    P.plots(one_sea, imp_one, tmp_path, sweep.table(one_sea, imp_one))
     ax = figs["risk_vs_setting.png"].axes[0]
     assert ax.get_xlabel() == "setting_pct" and len(ax.lines) == 1
     assert list(ax.lines[0].get_xdata()) == [50.0, 100.0, 150.0]
@@ -234,7 +235,7 @@ def test_plots_vary_what_the_sweep_varies(tmp_path, monkeypatch):
     assert [ln.get_label() for ln in figs["exceedance.png"].axes[0].lines] == [
         "setting_pct = 50", "setting_pct = 100", "setting_pct = 150"]
     assert P.swept_axes(runs) == ("param_setting_pct", ["sea_speed_kn"])
-    P.plots(runs, imp, tmp_path)
+    P.plots(runs, imp, tmp_path, sweep.table(runs, imp))
     labels = [ln.get_label() for ln in figs["risk_vs_setting.png"].axes[0].lines]
     assert labels == ["speed_kn = 30", "speed_kn = 35"]
 
