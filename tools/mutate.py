@@ -78,7 +78,8 @@ MODULES = {
     "weighting": ("sms_mj/injury/weighting.py", ["tests/injury/test_weighting.py", "tests/injury/test_iso2631_1.py"]),
     "iso2631_5": ("sms_mj/injury/iso2631_5.py", ["tests/injury/test_iso2631_5.py"]),
     "seastate": ("sms_mj/waves/seastate.py", ["tests/waves/test_seastate.py", "tests/waves/test_seastate_law.py"]),
-    "sweep_windows": ("sms_mj/sweep/run.py", [SWEEP + "test_windowed_simulation_equals_continuous",
+    "sweep_windows": ("sms_mj/sweep/run.py", ["tests/sweep/test_windowing.py",
+                                             SWEEP + "test_windowed_simulation_equals_continuous",
                                              SWEEP + "test_windows_merge_close_impacts",
                                              SWEEP + "test_windows_are_extended_until_settled_and_flagged_when_not"]),
     "fem_bar": ("fem_reference/elements/bar.py", ["tests/fem_reference/test_elements.py",
@@ -91,8 +92,11 @@ MODULES = {
     "fem_laws": ("fem_reference/elements/bottoming_spring.py", ["tests/fem_reference/test_laws_cross.py",
                                                                "tests/fem_reference/test_elements.py"]),
 }
+# module key → the functions or methods left out: drawing code (plot extents, marker
+# positions), which computes no reported quantity
+PRESENTATION = {"seastate": ("write_exceedance_plot",)}
 # module key → the functions mutated (the rest of the file is left alone)
-FUNCTIONS = {"sweep_windows": ("_windows", "run_one")}
+FUNCTIONS = {"sweep_windows": ("_windows", "settled", "merge_window", "impact_spans", "bottoming_events", "simulate_run")}
 
 SKIP_CALLS = ("require", "require_finite", "InputError", "ValueError", "TypeError")
 
@@ -168,12 +172,15 @@ _CMP = {ast.Lt: "<=", ast.LtE: "<", ast.Gt: ">=", ast.GtE: ">", ast.Eq: "!=", as
 _SYM = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
 
 
-def mutants(source, functions=None):
+def mutants(source, functions=None, presentation=()):
     """All mutants of ``source`` (list of Mutant), in source order; only inside the top-level
-    ``functions`` (names) when given."""
+    ``functions`` (names) when given, never inside the functions or methods named in
+    ``presentation``."""
     tree = ast.parse(source)
     starts = _offsets(source)
     skip = _skipped_regions(tree, source, starts)
+    skip.extend(_span(n, source, starts) for n in ast.walk(tree)
+                if isinstance(n, ast.FunctionDef) and n.name in presentation)
     if functions:
         keep = [_span(n, source, starts) for n in tree.body
                 if isinstance(n, (ast.FunctionDef, ast.ClassDef)) and n.name in functions]
@@ -279,7 +286,7 @@ def run_module(key, path, tests, copy, *, sample, seed, timeout, k=None, only=No
     """Outcomes (list) for one module; [] when the baseline fails."""
     target = copy / path
     original = target.read_text()
-    ms = mutants(original, FUNCTIONS.get(key))
+    ms = mutants(original, FUNCTIONS.get(key), PRESENTATION.get(key, ()))
     if only is not None:
         ms = [m for m in ms if m.index in only]
     elif sample and len(ms) > sample:
@@ -300,7 +307,7 @@ def _run_mutants(key, path, tests, copy, ms, original, target, warm, *, timeout,
     finally:
         shutil.rmtree(cache, ignore_errors=True)
     base = time.time() - t0
-    print(f"[{key}] {path}: {len(mutants(original, FUNCTIONS.get(key)))} mutants, running {len(ms)}; baseline rc={rc} ({base:.1f} s)",
+    print(f"[{key}] {path}: {len(mutants(original, FUNCTIONS.get(key), PRESENTATION.get(key, ())))} mutants, running {len(ms)}; baseline rc={rc} ({base:.1f} s)",
           flush=True)
     if rc != 0:
         print(f"[{key}] baseline does not pass; skipped", flush=True)
@@ -359,7 +366,7 @@ def main(argv=None):
     if a.list:
         for key, path, _ in jobs:
             src = (ROOT / path).read_text()
-            for m in mutants(src, FUNCTIONS.get(key)):
+            for m in mutants(src, FUNCTIONS.get(key), PRESENTATION.get(key, ())):
                 print(f"{key} #{m.index} line {m.line}: {m.description}: {src[m.start:m.end]!r} → {m.text!r}")
         return 0
 

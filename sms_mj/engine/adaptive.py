@@ -176,8 +176,8 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     state = np.empty(size)
     mujoco.mj_getState(m, d, state, spec)
     t0 = float(state[0])
-    ilen = [ph.sensor_slice(f"{e.name}_length") for e in model.elements]
-    irate = [ph.sensor_slice(f"{e.name}_rate") for e in model.elements]
+    ilen = np.array([ph.sensor_slice(f"{e.name}_length") for e in model.elements])
+    irate = np.array([ph.sensor_slice(f"{e.name}_rate") for e in model.elements])
     ts, sds, qps = [], [], []
     counts = {"small": 0, "large": 0}
     checked = _Checked(model, meff, h_large)
@@ -185,8 +185,8 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     n_chunk = max(1, int(round(LARGE_CHUNK_S / h_large)))
     end = t0 + (duration + h_large) * (1 + 1e-12)  # the last step then starts at or after ``duration``
 
-    def lv(sens):
-        return (np.stack([sens[:, s] for s in ilen], axis=1), np.stack([sens[:, s] for s in irate], axis=1))
+    def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
+        return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
 
     while True:
         left = end - float(state[0])
@@ -199,7 +199,6 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         m.opt.timestep = h
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
-        starts = np.vstack([state[None, :], st[:-1]])  # the state each step starts from
         L, V = lv(sens if h > h_small else sens[-1:])
         need = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked)
                 if h > h_small else None)
@@ -217,12 +216,12 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         else:  # up again as far as the last sample allows at h_L's reach
             up = needed_step(model, L[-1:], V[-1:], meff, h_large, h_small=h_small, h_large=h_large, checked=checked)
             h_next = max(_level(up[0], h_small, h_large), h)
-        if keep:
-            ts.append(starts[:keep, 0])
+        if keep:  # the states the kept steps start from: this chunk's start, then st[:keep - 1]
+            ts.append(np.concatenate([state[:1], st[:keep - 1, 0]]))
             sds.append(sens[:keep])
-            qps.append(starts[:keep, 1:1 + m.nq])
+            qps.append(np.vstack([state[None, 1:1 + m.nq], st[:keep - 1, 1:1 + m.nq]]))
             counts["large" if h >= h_large else "small"] += keep
-        state = st[keep - 1].copy() if keep else starts[0].copy()
+        state = st[keep - 1].copy() if keep else state
         h = h_next
         if not np.all(np.isfinite(state)):
             break

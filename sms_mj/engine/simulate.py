@@ -228,7 +228,14 @@ class Result:
     stepping: str = "reference"
     dt_large: float | None = None  # s, the large step of the adaptive path (None: reference)
     steps: dict | None = None  # {"small": n, "large": n} steps taken
-    summary: Summary | None = None
+    _summary: Summary | None = None
+
+    @property
+    def summary(self) -> Summary:
+        """The run's :class:`Summary` (:func:`summarise`), computed on first use."""
+        if self._summary is None:
+            self._summary = summarise(self)
+        return self._summary
 
     @property
     def springs(self):
@@ -408,7 +415,6 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
                  lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
                  qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
                  dt_large=h_large, steps=steps)
-    res.summary = summarise(res)
     return res
 
 

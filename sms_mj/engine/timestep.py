@@ -186,6 +186,8 @@ def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_
     L, V = physics.element_lengths(), physics.element_rates()
     w_rest = max([math.sqrt(float(tangent_stiffness(el, np.array([L[i]]), np.array([V[i]]))[0]) / me)
                   for i, (el, me) in enumerate(zip(model.elements, meff)) if el.is_spring and np.isfinite(me)] or [0.0])
-    h = min(h_max, DAMP_ACCURATE / lam_d if lam_d > 0 else h_max, ACCURATE / wj if wj > 0 else h_max,
-            HOT / (REST_MARGIN * w_rest) if w_rest > 0 else h_max, shortest / FEATURE_STEPS)
+    # each bound only where it is below h_max (a vanishing rate would overflow the division)
+    h = min(h_max, DAMP_ACCURATE / lam_d if lam_d * h_max > DAMP_ACCURATE else h_max,
+            ACCURATE / wj if wj * h_max > ACCURATE else h_max,
+            HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max, shortest / FEATURE_STEPS)
     return h if h > LARGE_GAIN * h_small else None

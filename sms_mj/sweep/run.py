@@ -12,6 +12,7 @@ whole, since its deck moves between impacts too).  Seat peaks follow
 """
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -27,6 +28,7 @@ from dataclasses import dataclass, field, fields
 ISO5_VALID_PEAK_G = 4.0  # g: ISO 2631-5:2004's lumbar model is validated for seat peaks up to 4 g (thesis 3.3.2)
 PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
 RECORD_HZ = 1000.0  # Hz, the run's seat record for the exposure metrics
+SETTLED_V, SETTLED_L = 0.01, 1e-3  # m/s, m: at rest below this relative speed and within this of the static length
 # sea-state statistics carried into each run row (:meth:`sms_mj.waves.seastate.SeaState.to_dict`)
 SEA_STATS = ("threshold_g", "a_mean_g", "encounters", "a1_3_g", "a1_100_g", "dose_share_below_threshold")
 
@@ -57,9 +59,10 @@ class ImpactRow(_Row):
     ``seat_peak_g`` and ``transmissibility``: the seat acceleration (absolute, deck axes)
     through the 10 Hz rigid-body low-pass named in ``filter_hz``
     (:mod:`sms_mj.injury.conventions`), the deck's own peak; ``dri``: on the unfiltered
-    seat acceleration; ``bottoming_events``: entries into the main spring's hard zone at its
-    short end within the impact's span (for a gas spring: its remaining stroke below the
-    law's bottoming zone, see the law's module); ``settled``: the window's seat was at rest
+    seat acceleration; ``bottoming_events``: entries of any of the seat's springs into its hard
+    zone at its short end within the impact's span (:func:`bottoming_events`; the main
+    spring's bottoming, for a gas spring its remaining stroke below the law's bottoming zone,
+    see the law's module; a stop element's hard contact); ``settled``: the window's seat was at rest
     at its end."""
 
     run: int
@@ -131,8 +134,77 @@ def _windows(times, durations, ffs, duration_s):
     return out
 
 
+def settled(v, L, rest_length) -> bool:
+    """At rest: every component of the seat's speed relative to the deck ``v`` (m/s) below
+    1 cm/s and the spring's length ``L`` within 1 mm of its static length (m)."""
+    return bool(float(np.abs(v).max()) < SETTLED_V and abs(float(L) - float(rest_length)) < SETTLED_L)
+
+
+def merge_window(record, fs, t0, tt, seat):
+    """Write one window's seat signal into the run's record, in place.
+
+    record: (n,) on the grid k/fs, k = 0 … n−1 (s of the sea); t0: the window's start, s;
+    tt: (m,) the window's sample times, s of the sea (tt[0] = t0); seat: (m,) its values.
+    The record's samples k/fs from round(t0·fs) up to the window's last time (and within
+    the record) get the window's signal, linearly interpolated; the others are untouched."""
+    k0 = int(round(t0 * fs))
+    k1 = min(k0 + int((tt[-1] - t0) * fs) + 1, len(record))
+    record[k0:k1] = np.interp(np.arange(k0, k1) / fs, tt, seat)
+
+
+def impact_spans(t0, t_end, times, idx):
+    """The span [lo, hi) of each impact ``idx`` of a window starting at ``t0`` s and ending at
+    ``t_end`` s (inclusive): from the window's start (or the midpoint after the previous
+    impact) to the midpoint before the next impact (or past the window's end).  Returns a
+    list of (lo, hi) pairs, s of the sea."""
+    cuts = [t0] + [0.5 * (times[a] + times[b]) for a, b in zip(idx[:-1], idx[1:])] + [t_end + 1e-9]
+    return list(zip(cuts[:-1], cuts[1:]))
+
+
+def bottoming_events(events, t0, lo, hi):
+    """Entries of any spring into its hard zone at its short end (``events`` of
+    :class:`~sms_mj.engine.simulate.Result`, times s from the window's start ``t0``) within
+    the span [lo, hi) s of the sea."""
+    return sum(1 for e in events if e["kind"] == "hard" and e["end"] == "short" and lo <= e["t"] + t0 < hi)
+
+
+@dataclass(frozen=True)
+class Window:
+    """One simulated window: its start and end (s of the sea), the state at its end (the seat's
+    speed relative to the deck, (3,) m/s; the main spring's length, m) and whether that state
+    is at rest (:func:`settled`)."""
+
+    start_s: float
+    end_s: float
+    seat_rel_vel_end: tuple
+    spring_length_end_m: float
+    settled: bool
+
+
+@dataclass(frozen=True)
+class RunOutput:
+    """One run: its impact rows, its run row and the seat record its exposure metrics read.
+
+    record_t: (n,) s of the sea, the 1 kHz grid 0, 1 ms, … below the run's duration;
+    record_az: (n,) m/s², the seat's absolute vertical acceleration (deck axes, unfiltered),
+    merged from the windows (:func:`merge_window`) and zero between them;
+    windows: the simulated windows (:class:`Window`), in time order."""
+
+    impacts: list
+    run: RunRow
+    record_t: np.ndarray
+    record_az: np.ndarray
+    windows: list
+
+
 def run_one(spec, run):
-    """Simulate one run; returns (impact rows list, run row dict)."""
+    """Simulate one run; returns (impact rows list, run row) (:func:`simulate_run`)."""
+    out = simulate_run(spec, run)
+    return out.impacts, out.run
+
+
+def simulate_run(spec, run) -> RunOutput:
+    """Simulate one run of sweep ``spec`` (``run``: one of ``spec["runs"]``), window by window."""
     from sms_mj.engine.deck import DeckExcitation
     from sms_mj.injury import dri as dri_mod
     from sms_mj.injury.iso2631_5 import Exposure
@@ -149,17 +221,13 @@ def run_one(spec, run):
     duration = source.duration_s
     full_t = np.arange(0.0, duration, 1.0 / fs)
     seat_az = np.zeros_like(full_t)
-    rows = []
+    rows, done = [], []
     simulated = 0.0
     static_len = _rest_length(model, spring)
     sensor = f"{spring}_length"
 
-    def settled(v, L):
-        """At rest: seat speed relative to the deck < 1 cm/s and spring within 1 mm of its rest length."""
-        return float(np.abs(v).max()) < 0.01 and abs(float(L) - static_len) < 1e-3
-
     def settled_now(ph, row):
-        return settled(ph.sensor("seat_vel", row), ph.sensor(sensor, row)[0])
+        return settled(ph.sensor("seat_vel", row), ph.sensor(sensor, row)[0], static_len)
 
     # a record is simulated whole (its deck moves between impacts too, so the exposure metrics
     # need the seat there); a sea state's deck is at rest between its impacts' windows
@@ -168,38 +236,38 @@ def run_one(spec, run):
     for w0, w1, idx in wins:
         # one run per window, long enough for the extensions; it stops at the first settled
         # check after the window's nominal end (no window is simulated twice)
-        t = np.arange(w0, min(w1 + 4.0 * EXTEND_S, duration), 1.0 / fs)
+        # on the record's grid: the window samples its deck where a continuous run would
+        k0 = int(math.floor(w0 * fs + 1e-9))
+        t = np.arange(k0, int(math.ceil(min(w1 + 4.0 * EXTEND_S, duration) * fs - 1e-9))) / fs
         az = source.signal(t, idx)
         res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False,
                        stop=settled_now, stop_after=max(0.0, min(w1, duration) - w0),
                        stepping=spec.get("stepping", "adaptive"))
         L = res.lengths[:, res.element_names.index(spring)]
-        at_rest = settled(res.seat_rel_vel[-1], L[-1])
+        v_end, L_end = res.seat_rel_vel[-1], float(L[-1])
+        at_rest = settled(v_end, L_end, static_len)
         simulated += float(res.t[-1])
         seat = res.seat_acc[:, 2]  # unfiltered: DRI and the exposure record
         seat_f, cut = peak_signal(seat, 1.0 / res.dt)  # the peaks' 10 Hz rigid-body signal
         deck = res.deck["az"]
         tt = res.t + t[0]
-        k0 = int(round(t[0] * fs))
-        seg = np.interp(np.arange(k0, min(k0 + int((tt[-1] - t[0]) * fs) + 1, len(full_t))) / fs, tt, seat)
-        seat_az[k0:k0 + len(seg)] = seg
-        bounds = [t[0]] + [0.5 * (times[a] + times[b]) for a, b in zip(idx[:-1], idx[1:])] + [tt[-1] + 1e-9]
+        merge_window(seat_az, fs, t[0], tt, seat)
+        done.append(Window(float(t[0]), float(tt[-1]), tuple(map(float, v_end)), L_end, at_rest))
         dri_t = dri_mod.dri_history(seat, res.dt)
-        for n, i in enumerate(idx):
-            m = (tt >= bounds[n]) & (tt < bounds[n + 1])
+        for i, (lo, hi) in zip(idx, impact_spans(t[0], tt[-1], times, idx)):
+            m = (tt >= lo) & (tt < hi)
             ps, pd = float(seat_f[m].max()), float(deck[m].max())
             rows.append(ImpactRow(
                 run=run["run"], impact=int(i), t_s=float(times[i]), deck_peak_g=pd / G, duration_ms=float(durs[i] * 1000),
                 seat_peak_g=ps / G, transmissibility=ps / pd if pd > 0 else float("nan"),
                 dri=float(max(dri_t[m].max(), 0.0)), min_spring_length_m=float(L[m].min()),
                 max_spring_length_m=float(L[m].max()),
-                bottoming_events=int(sum(1 for e in res.events if e["kind"] == "hard" and e["end"] == "short"
-                                         and bounds[n] <= e["t"] + t[0] < bounds[n + 1])),
+                bottoming_events=bottoming_events(res.events, t[0], lo, hi),
                 settled=at_rest, filter_hz=cut))
     exposure = {}
     if rows:
         rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
-        m = metrics(rec, exposure=Exposure(**spec["exposure"]), windows=[(0, len(full_t))]).to_dict()
+        m = metrics(rec, exposure=Exposure(**spec["exposure"]), only=("iso2631-1", "iso2631-5")).to_dict()
         i1, i5 = m["iso2631_1"], m["iso2631_5"]
         exposure = {"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "vdv_daily": i1["vdv_daily"],
                     "Sed_MPa": i5["Sed_MPa"],
@@ -224,7 +292,7 @@ def run_one(spec, run):
         impacts_above_iso2631_5_validity=n_out,
         dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
         wall_s=time.perf_counter() - t_run)
-    return rows, run_row
+    return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az, windows=done)
 
 
 def _rest_length(model, spring):

@@ -78,7 +78,7 @@ import numpy as np
 
 from sms_mj import G
 from sms_mj.errors import InputError
-from sms_mj.waves.pulses import LIFT_G, LIFT_S, halfsine_dv
+from sms_mj.waves.pulses import DESIGN_PULSES, LIFT_G, LIFT_S, halfsine_dv
 
 FT, KN, LB = 0.3048, 0.514444, 0.45359237
 W_SEA = 64.0  # lb/ft³
@@ -432,7 +432,7 @@ class SeaState:
         bx.plot(ag, np.clip(law.median(ag * G), law.t_min_s, law.t_max_s) * 1000, "k-", lw=1.2,
                 label=f"median {law.t_ref_s * 1000:g} ms·({law.a_ref_g:g} g/a)^{law.exponent:g}")
         bx.fill_between(ag, lo_b * 1000, hi_b * 1000, color="k", alpha=0.12, label=f"±{law.z_max:g}σ, σ = {law.sigma:g}")
-        tab = np.array([(2, 100), (2, 300), (3, 200), (4, 300), (5, 250), (6, 200), (7, 150), (8, 100)])
+        tab = np.array(DESIGN_PULSES, dtype=float)  # (g, ms)
         bx.plot(tab[:, 0], tab[:, 1], "s", color="C1", ms=5, label="thesis table 4.5")
         bx.set_xlabel("peak a (g)")
         bx.set_ylabel("impact duration (ms)")

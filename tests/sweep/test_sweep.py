@@ -319,7 +319,8 @@ def test_windows_are_extended_until_settled_and_flagged_when_not():
             _assert_merged_record_is_one_continuous_run(src, rr, zeta)
         else:
             assert rr["unsettled_windows"] == sum(not r["settled"] for r in rows) > 0
-        assert rr["simulated_s"] <= nominal + 4.0 * sweep.EXTEND_S * len(windows) + 1e-6
+        # each window starts on the record's 1 kHz grid: up to one sample (1 ms) before its nominal start
+        assert rr["simulated_s"] <= nominal + (4.0 * sweep.EXTEND_S + 1e-3) * len(windows) + 1e-6
 
 
 def _assert_merged_record_is_one_continuous_run(src, rr, zeta):

@@ -1,0 +1,130 @@
+"""The sweep's windowing, value by value: the settled rule, the merge of a window into the
+run's record, the impacts' spans and bottoming counts, and a run's merged record and window
+end states against one continuous simulation of the whole deck record."""
+import numpy as np
+import pytest
+
+from sms_mj import sweep
+from sms_mj.engine.deck import DeckExcitation
+from sms_mj.engine.simulate import simulate
+from sms_mj.models import build
+from sms_mj.sweep import run as run_mod
+
+
+@pytest.mark.parametrize("v,L,expect", [
+    ((0.0, 0.0, 0.0099), 0.2, True),
+    ((0.0, 0.0, 0.0101), 0.2, False),
+    ((0.0101, 0.0, 0.0), 0.2, False),     # any component of the relative speed
+    ((0.0, 0.0, -0.0101), 0.2, False),    # either sign
+    ((0.0, 0.0, 0.0), 0.2 + 0.99e-3, True),
+    ((0.0, 0.0, 0.0), 0.2 + 1.01e-3, False),
+    ((0.0, 0.0, 0.0), 0.2 - 1.01e-3, False),
+])
+def test_settled_is_one_cm_per_s_and_one_mm(v, L, expect):
+    """The rule the sweep's module docstring states: relative speed < 1 cm/s and spring
+    within 1 mm of its static length (here 0.2 m)."""
+    assert run_mod.settled(np.array(v), L, 0.2) is expect
+
+
+def test_settled_bounds_are_strict():
+    """"< 1 cm/s" and "within 1 mm" exclude the bounds themselves (exact binary values here)."""
+    assert run_mod.settled(np.array([0.0, 0.0, 0.01]), 0.0, 0.0) is False
+    assert run_mod.settled(np.zeros(3), 1e-3, 0.0) is False
+    assert run_mod.settled(np.zeros(3), -1e-3, 0.0) is False
+
+
+def test_merge_window_writes_the_window_on_the_record_grid_and_nothing_else():
+    fs = 100.0
+    record = np.full(500, -7.0)  # untouched samples keep this
+    t0 = 1.23
+    tt = t0 + np.arange(0, 201) * 0.0137  # a window sampled off the record's grid, to 3.97 s
+    seat = 3.0 * tt - 2.0  # linear: interpolation is exact
+    run_mod.merge_window(record, fs, t0, tt, seat)
+    k = np.arange(500)
+    inside = (k >= 123) & (k / fs <= tt[-1])  # round(1.23·100) = 123 … 3.97 s
+    assert np.flatnonzero(inside)[[0, -1]].tolist() == [123, 397]
+    np.testing.assert_allclose(record[inside], 3.0 * k[inside] / fs - 2.0, rtol=0, atol=1e-12)
+    assert np.all(record[~inside] == -7.0)
+    short = np.zeros(200)  # a window past the record's end is cut at the end
+    run_mod.merge_window(short, fs, t0, tt, seat)
+    assert short[123] == pytest.approx(3.0 * 1.23 - 2.0) and short[-1] == pytest.approx(3.0 * 1.99 - 2.0)
+    assert np.all(short[:123] == 0.0)
+
+
+def test_impact_spans_cut_at_the_midpoints():
+    times = [0.0, 10.0, 11.0, 14.0]
+    spans = run_mod.impact_spans(9.0, 20.0, times, [1, 2, 3])
+    assert spans == [(9.0, 10.5), (10.5, 12.5), (12.5, pytest.approx(20.0 + 1e-9))]
+    assert run_mod.impact_spans(2.0, 5.0, times, [0]) == [(2.0, pytest.approx(5.0 + 1e-9))]
+
+
+def test_bottoming_counts_hard_short_entries_within_the_span():
+    ev = [dict(element="gas", kind="hard", end="short", t=1.0),      # 11.0 s of the sea
+          dict(element="gas", kind="transition", end="short", t=1.1),
+          dict(element="gas", kind="hard", end="long", t=1.2),
+          dict(element="stops", kind="hard", end="short", t=2.5),    # 12.5: the next span's first instant
+          dict(element="gas", kind="hard", end="short", t=2.49)]
+    assert run_mod.bottoming_events(ev, 10.0, 10.0, 12.5) == 2
+    assert run_mod.bottoming_events(ev, 10.0, 12.5, 20.0) == 1
+    assert run_mod.bottoming_events(ev, 10.0, 11.0 + 1e-12, 12.0) == 0
+
+
+def test_merged_record_and_window_ends_equal_one_continuous_run():
+    """A run's record (the windows merged, zero between them) and each window's end state,
+    sample by sample against one continuous simulation of the whole deck record at the same
+    fixed step (reference stepping: both take the same steps at the same sample times, the
+    windows starting on the record's 1 kHz grid).  At ζ = 0.5 the seat settles well inside
+    each gap, so the continuous run is at rest where the windowed one is zero.  Measured:
+    1.8e-8 m/s² at most on a 22 m/s² peak, end states to 1e-15 m/s; demanded 1e-6 m/s²
+    (a one-sample shift of the merge moves the record by 0.32 m/s²) and 1e-9 m/s, 1e-9 m."""
+    p = {"fn_hz": 2.0, "zeta": 0.5, "spring_length": 50.0}
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 30.0, "seed": 9, "params": p,
+                        "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}})
+    spec = {**spec, "stepping": "reference"}
+    run = spec["runs"][0]
+    out = sweep.simulate_run(spec, run)
+    assert len(out.windows) >= 3 and len(out.impacts) >= 3 and all(w.settled for w in out.windows)
+    src = sweep.deck_source(spec, run)
+    t = np.arange(0.0, src.duration_s, 1e-3)
+    np.testing.assert_array_equal(out.record_t, t)
+    az = src.signal(t, range(len(src.times)))
+    res = simulate(build("sdof", **p), DeckExcitation(az=az, t=t), duration=float(t[-1]), record_bodies=False,
+                   stepping="reference")
+    seat = np.interp(t, res.t, res.seat_acc[:, 2])
+    assert np.abs(seat).max() > 10.0
+    inside = np.zeros(t.size, bool)
+    for w in out.windows:
+        inside |= (t >= w.start_s - 1e-9) & (t <= w.end_s)
+        assert w.start_s * 1000 == pytest.approx(round(w.start_s * 1000), abs=1e-6)  # on the record's grid
+        k = int(np.argmin(np.abs(res.t - w.end_s)))
+        assert res.t[k] == pytest.approx(w.end_s, abs=1e-9)
+        np.testing.assert_allclose(w.seat_rel_vel_end, res.seat_rel_vel[k], rtol=0, atol=1e-9)
+        assert w.spring_length_end_m == pytest.approx(res.lengths[k, 0], abs=1e-9)
+        # the rest length: the continuous run's start, its static equilibrium
+        assert w.settled is run_mod.settled(res.seat_rel_vel[k], res.lengths[k, 0], res.lengths[0, 0])
+    assert np.abs(out.record_az - seat)[inside].max() <= 1e-6
+    assert np.all(out.record_az[~inside] == 0.0) and np.abs(seat[~inside]).max() < 1e-3
+    # the run's exposure metrics read this record
+    assert out.run["record_s"] == pytest.approx(t.size / 1000.0)
+
+
+
+def test_unsettled_windows_end_at_the_last_record_sample_of_their_extension():
+    """A window that never settles runs its full extension: up to the last sample of the
+    record's 1 kHz grid below its nominal end + 4 s (or the run's end, 25 s here), from the first sample
+    at or before its nominal start; and it is flagged."""
+    p = {"fn_hz": 1.0, "zeta": 0.02, "spring_length": 50.0}
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 25.0, "seed": 9, "params": p,
+                        "sea": {"speed_kn": 35.0, "hs_m": 1.0, "a_mean_g": 1.0}})
+    out = sweep.simulate_run(spec, spec["runs"][0])
+    src = sweep.deck_source(spec, spec["runs"][0])
+    nominal = sweep._windows(src.times, src.durations, src.free_fall, src.duration_s)
+    assert len(out.windows) == len(nominal) >= 2
+    for w, (w0, w1, _) in zip(out.windows, nominal):
+        assert w.start_s == pytest.approx(np.floor(w0 * 1000 + 1e-9) / 1000, abs=1e-12)
+        end = min(w1 + 4.0 * sweep.EXTEND_S, src.duration_s)
+        last = (np.ceil(end * 1000 - 1e-9) - 1) / 1000  # the last grid sample strictly below ``end``
+        assert not w.settled
+        assert w.end_s == pytest.approx(last, abs=1e-9)
+    assert out.windows[-1].end_s == pytest.approx(24.999, abs=1e-9)  # the last one is cut by the run's end
+    assert out.run["unsettled_windows"] == len(out.impacts)
