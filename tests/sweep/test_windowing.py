@@ -128,3 +128,54 @@ def test_unsettled_windows_end_at_the_last_record_sample_of_their_extension():
         assert w.end_s == pytest.approx(last, abs=1e-9)
     assert out.windows[-1].end_s == pytest.approx(24.999, abs=1e-9)  # the last one is cut by the run's end
     assert out.run["unsettled_windows"] == len(out.impacts)
+
+
+def test_run_aggregates_on_a_sweep_that_bottoms_on_some_impacts():
+    """Seat A (gas) at 60 %, 90 kg in 1.5 m seas at 35 kn bottoms on some impacts, not all: the
+    run's bottoming rate is the share of impacts with a bottoming event, an impact has one
+    exactly when its shortest gas length lies in the law's short-end hard zone (the law's own
+    zone function, |zone| = 2), the run's peak is its impacts' largest, and the simulated time
+    is the windows' sum."""
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 40.0, "seed": 3,
+                        "params": {"setting_pct": 60.0, "occupant_kg": 90.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.5}})
+    run = spec["runs"][0]
+    out = sweep.simulate_run(spec, run)
+    rows = out.impacts
+    hit = [r.bottoming_events > 0 for r in rows]
+    assert 0 < sum(hit) < len(rows)
+    assert out.run["bottoming_rate"] == pytest.approx(sum(hit) / len(rows), abs=1e-15)
+    model, spring = sweep.build_model("seatA-gas", run["params"])
+    gas = next(e for e in model.elements if e.name == spring)
+    for r in rows:
+        assert (float(np.asarray(gas.zone(np.array([r.min_spring_length_m])))[0]) <= -2) == (r.bottoming_events > 0)
+    assert out.run["max_seat_peak_g"] == max(r.seat_peak_g for r in rows)
+    assert out.run["simulated_s"] == pytest.approx(sum(w.end_s - w.start_s for w in out.windows), abs=1e-9)
+
+
+def test_a_run_without_impacts_reports_zeros_and_no_exposure():
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 20.0, "seed": 9,
+                        "params": {"fn_hz": 2.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.0, "threshold_g": 20.0, "a_mean_g": 0.3}})
+    out = sweep.simulate_run(spec, spec["runs"][0])
+    assert out.impacts == [] and out.windows == []
+    r = out.run.to_dict()
+    assert (r["impacts"], r["bottoming_rate"], r["max_seat_peak_g"], r["simulated_s"]) == (0, 0.0, 0.0, 0.0)
+    assert "aw_z" not in r and "R" not in r and r["dt_s"] is None
+    assert np.all(out.record_az == 0.0)
+
+
+def test_a_deck_record_is_one_window_from_its_start(tmp_path):
+    """A record's deck moves between impacts, so a record is simulated whole: one window from
+    t = 0 to its end, holding every impact."""
+    from sms_mj.waves import seastate
+
+    times, peaks, durs, _ = seastate.impact_sequence(seastate.CRAFTS["frisc"], speed_kn=35.0, hs_m=1.0,
+                                                     duration_s=12.0, seed=4, a_mean_g=1.0)
+    t, az = seastate.deck_record(times, peaks, durs, 12.0)
+    rec = tmp_path / "deck.csv"
+    rec.write_text("t,az\n" + "\n".join(f"{float(a):.6f},{float(b):.10g}" for a, b in zip(t, az)))
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 12.0, "seed": 4,
+                        "params": {"fn_hz": 2.0}, "sea": {"record": str(rec)}})
+    out = sweep.simulate_run(spec, spec["runs"][0])
+    assert len(out.impacts) >= 1 and len(out.windows) == 1
+    assert out.windows[0].start_s == 0.0
+    assert t[-1] - 5e-3 <= out.windows[0].end_s <= t[-1]  # to its last samples (the grid, the solver's step)

@@ -364,3 +364,35 @@ def test_jonswap_sea_with_the_default_modal_period_and_a_bow_sea():
     # the PM sea of the same H1/3 has a different rate (JONSWAP's narrower peak): > 4 sd apart
     pm = ss.sea_state(FRISC, speed_kn=30, hs_m=hs, duration_s=dur, seed=6, heading_deg=heading)
     assert abs(pm.encounters - s.encounters) > 4 * math.sqrt(dur * VT / ET ** 3)
+
+
+def test_duration_scatter_is_the_truncated_log_normal_quantile():
+    """DurationLaw.apply maps a uniform u to median · exp(σ Z), Z the standard normal truncated to
+    |Z| ≤ z_max at quantile u (scipy.stats.truncnorm, an independent quantile), bounded."""
+    from scipy.stats import truncnorm
+
+    law = ss.DurationLaw(t_min_s=0.001, t_max_s=2.0)  # bounds wide enough not to clip here
+    u = np.array([0.0, 0.02, 0.25, 0.5, 0.75, 0.98])
+    peak = np.full(u.size, 3.0 * 9.81)
+    expect = law.median(peak) * np.exp(law.sigma * truncnorm.ppf(u, -law.z_max, law.z_max))
+    np.testing.assert_allclose(law.apply(peak, u), expect, rtol=1e-12)
+    assert law.apply(peak, u)[0] == pytest.approx(law.band(peak)[0][0], rel=1e-12)  # u = 0: the −z_max end
+
+
+def test_the_first_impact_keeps_its_whole_free_fall():
+    """Nothing precedes the first impact, so its free fall is the full (Δv of its pulse + lift)/g
+    (module docstring, step 6), however early it comes; a later impact's is cut at the gap."""
+    from sms_mj.waves.pulses import halfsine_dv
+
+    peaks, d = np.array([3.0, 4.0, 2.0, 2.0]) * G, np.array([0.2, 0.2, 0.2, 0.3])
+    # impact 1 starts inside impact 0's lift (lift cut to 0.05 s); impact 2 is 0.05 s after
+    # impact 1's whole lift; impact 3 after a long gap
+    t2 = 0.3 + 0.2 + ss.LIFT_S + 0.05
+    t, ff, lift, _, shortened = ss._schedule([0.05, 0.3, t2, 9.0], d, peaks, ss.LIFT_G, ss.LIFT_S)
+    assert lift[0] == pytest.approx(0.05) and lift[1] == ss.LIFT_S
+    dv_lift = 0.5 * ss.LIFT_G * G * lift * (2 - lift / ss.LIFT_S)  # ∫ of the lift ramp cut at ``lift`` s
+    full = (halfsine_dv(peaks, d) + dv_lift) / G
+    assert ff[0] == pytest.approx(full[0], rel=1e-12) and not shortened[0]
+    assert ff[1] == 0.0 and shortened[1]  # no room left for a free fall
+    assert ff[2] == pytest.approx(0.05, rel=1e-9) and shortened[2]
+    assert ff[3] == pytest.approx(full[3], rel=1e-12) and not shortened[3]  # a long gap: whole again
