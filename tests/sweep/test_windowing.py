@@ -149,6 +149,10 @@ def test_run_aggregates_on_a_sweep_that_bottoms_on_some_impacts():
     for r in rows:
         assert (float(np.asarray(gas.zone(np.array([r.min_spring_length_m])))[0]) <= -2) == (r.bottoming_events > 0)
     assert out.run["max_seat_peak_g"] == max(r.seat_peak_g for r in rows)
+    src = sweep.deck_source(spec, run)  # each row names its impact of the sea: time and duration
+    assert [r.impact for r in rows] == list(range(len(src.times)))
+    for r in rows:
+        assert r.t_s == src.times[r.impact] and r.duration_ms == pytest.approx(1000 * src.durations[r.impact], rel=1e-12)
     assert out.run["simulated_s"] == pytest.approx(sum(w.end_s - w.start_s for w in out.windows), abs=1e-9)
 
 

@@ -92,3 +92,36 @@ def test_savitsky_brown_validity_ranges(what, field, lo, hi):
             craft = dataclasses.replace(c, **{field: x})
         _, warn = ss.savitsky_brown(craft, kn, hs)
         assert any(w.startswith(f"Savitsky–Brown outside its validity: {what} =") for w in warn) == warned, (x, warn)
+
+
+@pytest.mark.parametrize("name,overall_m,beam_m,mass_kg", [
+    ("frisc", 9.5, None, 8000.0),    # thesis ch. 1 and 4.2: 9.5 m overall, up to 8000 kg
+    ("knrm", 11.0, 3.52, 10000.0),   # thesis 4.2.1: KNRM Valentijn 2000, 11.0 m, 3.52 m beam, 10 000 kg
+])
+def test_craft_data_lie_within_the_thesis_dimensions(name, overall_m, beam_m, mass_kg):
+    """The assumed waterline length and chine beam fit inside the hull the thesis gives (a
+    waterline shorter than the overall length, a chine beam narrower than the beam), and the
+    weight is at most the stated one."""
+    c = ss.CRAFTS[name]
+    assert 0.8 * overall_m <= c.L < overall_m
+    if beam_m is not None:
+        assert 0.75 * beam_m <= c.b < beam_m
+    assert 0.9 * mass_kg <= c.mass <= mass_kg
+
+
+def test_threshold_warning_starts_below_one_g():
+    """The warning names thresholds below the 1 g impact-end rule; 1 g itself is not below it."""
+    def warned(th):
+        s = ss.sea_state("frisc", speed_kn=35.0, hs_m=1.0, duration_s=60.0, seed=1, threshold_g=th, a_mean_g=1.0)
+        return any("below the 1 g impact-end rule" in w for w in s.warnings)
+
+    assert warned(0.99) and not warned(1.0)
+
+
+def test_a_sea_without_encounters_reports_zero_impacts_and_fractions():
+    """1 s of a 30 s swell at 1 kn holds no wave encounter: no impacts, an impact fraction of
+    0 (not undefined) and no peaks."""
+    s = ss.sea_state("frisc", speed_kn=1.0, hs_m=1.0, duration_s=1.0, seed=0, tp_s=30.0, a_mean_g=1.0)
+    d = s.to_dict()
+    assert s.encounter_peaks.size == 0 and s.peaks.size == 0
+    assert d["encounters"] == 0 and d["impact_fraction"] == 0.0
