@@ -62,6 +62,8 @@ rebound moved 1.2 mm from n = 16 to 32 and 0.3 mm from 32 to 64; MuJoCo's up to 
 """
 from __future__ import annotations
 
+import math
+
 from sms_mj.seats.clt import plate
 from sms_mj.errors import InputError
 
@@ -87,15 +89,38 @@ def guided_stiffness(EI, EA, L=LENGTH, h=SPACING):
     return 24 * EI * (EA * h * h + 4 * EI) / (L ** 3 * (16 * EI + EA * h * h))
 
 
+CUTOFF = 3.0  # ω_a / ω_cc: the mass-scaling cutoff over the clamped–clamped leaf's first frequency
+
+
+def clamped_frequency(EI, mu, L=LENGTH):
+    """First natural frequency (rad/s) of a clamped–clamped uniform beam: (4.7300)² √(EI/(μL⁴))."""
+    return 4.730040744862704 ** 2 * math.sqrt(EI / (mu * L ** 4))
+
+
+def armature(n, name="seatB"):
+    """Seat B's selective mass scaling (module docstring): (hinge armature kg·m², slide
+    armature kg, cutoff ω_a rad/s) for ``n`` elements per leaf: a = k/ω_a² on each hinge
+    (k = (1 − 1/n²) EI/ℓ) and on the axial slide (k = EA/(2L)), ω_a = CUTOFF·ω_cc."""
+    EI, EA, mu = leaf_properties(name)
+    w_a = CUTOFF * clamped_frequency(EI, mu)
+    return float(hinge_factor(n) * EI * n / LENGTH / w_a ** 2), float(EA / (2 * LENGTH) / w_a ** 2), float(w_a)
+
+
+def added_seat_mass(a, n, L=LENGTH):
+    """Effective mass (kg) that hinge armature ``a`` adds to the seat's vertical motion on two
+    guided leaves of ``n`` midpoint hinges: 24 a n / (L² (n² − 1)) (module docstring)."""
+    return 24.0 * a * n / (L * L * (n * n - 1))
+
+
 def hinge_factor(n):
     """Seat B's hinge correction 1 − 1/n² for ``n`` elements per guided leaf (module docstring)."""
     return 1.0 - 1.0 / n ** 2
 
 
-def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True, axial=True):
+def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True, axial=True, scaled=True):
     """Structure document (dict) of seat B or C with ``n`` elements per leaf (default: 24 for
-    seat B, 8 for seat C).  corrected: seat B's hinge correction; axial: its axial slide
-    (module docstring)."""
+    seat B, 8 for seat C).  corrected: seat B's hinge correction; axial: its axial slide;
+    scaled: its selective mass scaling (hinge and slide armature) (module docstring)."""
     if n is None:
         n = N_DEFAULT_B if name == "seatB" else N_DEFAULT
     if name not in STROKES:
@@ -144,6 +169,9 @@ def document(name="seatB", *, n=None, occupant_kg=OCCUPANT, corrected=True, axia
     seat_extra = {"hinge_factor": hinge_factor(n)} if (name == "seatB" and corrected) else {}
     if name == "seatB" and axial:
         seat_extra |= {"axial_element": f"leaf2_{max(1, (n + 1) // 2)}", "axial_k": EA / (2 * LENGTH)}
+    if name == "seatB" and scaled:
+        a_h, a_x, _ = armature(n, name)
+        seat_extra |= {"hinge_armature": a_h} | ({"axial_armature": a_x} if axial else {})
     title = ("Seat B: fixed parallel composite leaf springs and damper (section 5.2.3)" if name == "seatB" else
              "Seat C: fixed/pinned parallel composite leaf springs and damper (table 5.1)")
     return {

@@ -13,6 +13,7 @@ def builder(s, mb_info, tree, seat_node):
     """``build(spec, model)`` that adds the tree of structure ``s`` to an MjSpec."""
     nodes, X = s.node_names, s.X
     deck, mass_at, total_mass, axial = mb_info.deck, mb_info.mass_at, mb_info.total_mass, mb_info.axial
+    hinge_armature, axial_armature = mb_info.armature
     bodies, closures, owner, rot, mass_body, slides = (tree.bodies, tree.closures, tree.owner, tree.rot,
                                                       tree.mass_body, tree.slides)
     scale = float(np.max(np.abs(X))) or 1.0
@@ -40,11 +41,15 @@ def builder(s, mb_info, tree, seat_node):
             rel = o - origin[par]
             body = pb.add_body(name=nm, pos=[rel[0], 0.0, rel[1]])
             if bd["stiffness"] is not None:
-                body.add_joint(name=f"hinge_{nm}", type=HINGE, axis=[0, -1, 0], stiffness=float(bd["stiffness"]))
+                # the armature goes on the beam hinges (stiffness > 0) only, not on the pins
+                arm = hinge_armature if bd["stiffness"] > 0 else 0.0
+                body.add_joint(name=f"hinge_{nm}", type=HINGE, axis=[0, -1, 0], stiffness=float(bd["stiffness"]),
+                               armature=arm)
             d = bd["tip"] - o
             if nm == axial[0]:  # the loop's axial give, along the segment (it turns with the hinge)
                 u = d / np.linalg.norm(d)
-                body.add_joint(name=f"axial_{nm}", type=SLIDE, axis=[u[0], 0.0, u[1]], stiffness=axial[1])
+                body.add_joint(name=f"axial_{nm}", type=SLIDE, axis=[u[0], 0.0, u[1]], stiffness=axial[1],
+                               armature=axial_armature)
             pts = [(mass_at[j], X[j] - o) for j, bb in mass_body.items() if bb == nm and mass_at.get(j, 0.0) > 0]
             body_inertial(body, pts, bd.get("j_rot", 0.0))
             visual_geom(body, CAPSULE, [0.004 * scale], fromto=[0, 0, 0, d[0], 0, d[1]])

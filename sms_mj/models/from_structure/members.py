@@ -35,7 +35,8 @@ class Members:
     half: half the element's bending compliance ℓ/(2·f·EI) in 1/(N·m), 0 for a rigid member,
     ell m); tendons: :class:`~sms_mj.models.base.Element` (native laws); deck: indices of the
     nodes with u and v fixed; mass_at: {node index: kg} (point masses, half of each element
-    mass, the beams' lumped ρAℓ/2); total_mass kg; axial: (element name or None, k N/m)."""
+    mass, the beams' lumped ρAℓ/2); total_mass kg; axial: (element name or None, k N/m);
+    armature: (hinge_armature kg·m² on every beam hinge, axial_armature kg on the axial slide)."""
 
     members: list
     tendons: list
@@ -43,22 +44,29 @@ class Members:
     mass_at: dict
     total_mass: float
     axial: tuple
+    armature: tuple = (0.0, 0.0)
 
 
-MUJOCO_KEYS = ("rigid", "hinge_factor", "axial_element", "axial_k")
+MUJOCO_KEYS = ("rigid", "hinge_factor", "axial_element", "axial_k", "hinge_armature", "axial_armature")
 HINGE_FACTOR = (0.5, 1.5)
+ARMATURE_MAX = 1.0e3  # kg·m² (hinges) or kg (the slide): far above any selective mass scaling
 
 
 def mujoco_options(s):
     """The ``[seat.mujoco]`` table of structure ``s``, checked: (rigid beam names (set),
-    hinge_factor, (axial_element or None, axial_k N/m)).
+    hinge_factor, (axial_element or None, axial_k N/m), (hinge_armature kg·m², axial_armature kg)).
 
     * ``rigid = [...]``: beams the compiler welds (a seat frame; the FEM solves them as the
       stiff beams they are);
     * ``hinge_factor`` (0.5–1.5, default 1): scales the EI/ℓ hinges of the rigid finite
       element chains (a discretisation correction, :mod:`sms_mj.seats.leaf`);
     * ``axial_element`` and ``axial_k`` (together): a beam element whose rigid segment also
-      gets an axial slide of stiffness axial_k, N/m (a closed leaf loop's axial give).
+      gets an axial slide of stiffness axial_k, N/m (a closed leaf loop's axial give);
+    * ``hinge_armature`` (kg·m², 0–1e3, default 0) and ``axial_armature`` (kg, 0–1e3, default
+      0, only with axial_element): MuJoCo joint armature on every beam hinge and on the axial
+      slide, a rotary (linear) inertia on the joint's relative motion: selective mass scaling
+      of the chain's stiff modes (seat B, :mod:`sms_mj.seats.leaf`).  It carries no weight and
+      no deck inertial load.
 
     The FEM passes the table through untouched; InputError names the file, table and key."""
     where = f"{s.path}, [seat.mujoco]"
@@ -88,7 +96,16 @@ def mujoco_options(s):
             raise InputError(f"{where}: axial_element {name!r} is a rigid beam")
         if isinstance(k, bool) or not isinstance(k, (int, float)) or not math.isfinite(k) or k <= 0:
             raise InputError(f"{where}, key 'axial_k': {k!r} is out of range: accepted a finite number > 0 N/m")
-    return set(rigid), float(f), (name, float(k))
+    arm = []
+    for key in ("hinge_armature", "axial_armature"):
+        a = opts.get(key, 0.0)
+        if isinstance(a, bool) or not isinstance(a, (int, float)) or not math.isfinite(a) or not 0 <= a <= ARMATURE_MAX:
+            unit = "kg·m²" if key == "hinge_armature" else "kg"
+            raise InputError(f"{where}, key {key!r}: {a!r} is outside the accepted range 0–{ARMATURE_MAX:g} {unit}")
+        arm.append(float(a))
+    if arm[1] > 0 and name is None:
+        raise InputError(f"{where}, key 'axial_armature': needs axial_element (the slide it acts on)")
+    return set(rigid), float(f), (name, float(k)), tuple(arm)
 
 
 def read_members(s, seat_node) -> Members:
@@ -102,7 +119,7 @@ def read_members(s, seat_node) -> Members:
     if not deck:
         raise InputError(f"{where}: no deck node (a node with u and v fixed)")
     X = s.X
-    rigid, hinge_factor, axial = mujoco_options(s)
+    rigid, hinge_factor, axial, armature = mujoco_options(s)
     members, tendons = [], []  # members: dict(name, a, b, kind 'bar'|'beam', m, half)
     for g in s.groups:
         for k, nm in enumerate(g.names):
@@ -145,4 +162,4 @@ def read_members(s, seat_node) -> Members:
             for j in (mb["a"], mb["b"]):
                 mass_at[j] = mass_at.get(j, 0.0) + 0.5 * mb["m"]
 
-    return Members(members, tendons, deck, mass_at, total_mass, axial)
+    return Members(members, tendons, deck, mass_at, total_mass, axial, armature)
