@@ -52,13 +52,39 @@ both: then 54 g against the FEM's 50 g, and the small-deflection stiffness is th
 The two leaves' common stretch (the frame moving fore-aft on both leaves, ~150 Hz) is left
 out.
 
+Seat B's selective mass scaling (``[seat.mujoco] hinge_armature`` / ``axial_armature``, MuJoCo
+only).  The short segments' hinge modes (up to 8e4 rad/s at n = 24) would set MuJoCo's step
+(3.7e-6 s).  Each hinge of stiffness k_h = (1 − 1/n²) EI/ℓ gets a joint armature
+a_h = k_h/ω_a² (kg·m², a rotary inertia on the hinge's relative rotation, without weight or
+deck inertial load), the slide a_x = k_ax/ω_a² (kg), k_ax = EA/(2L).  The law:
+
+* step bound: with the stiffnesses K = diag(k_j) and M = M_body + A, A = diag(a_j) on those
+  joints, the Rayleigh quotient gives ω² = φᵀKφ/φᵀMφ ≤ φᵀKφ/φᵀAφ ≤ max k_j/a_j = ω_a² for
+  every mode (also on the closures' null space): the step 0.3/ω_max is at least 0.3/ω_a;
+* what it changes: to first order a mode of frequency ω gains the fraction
+  ε = a_h Σθ_i²/(φᵀMφ) = (ω/ω_a)²·(its share of strain energy in the hinges) of modal mass,
+  so its frequency falls by ≈ ε/2: modes well below ω_a keep theirs, those above are
+  capped near ω_a;
+* the seat's heave mode: a guided leaf's hinges under the linear moment turn by
+  θ_i = M(x_i)/k_h = c (L/2 − x_i) (Σθ_i = 0: the tip does not turn), its tip moves
+  δ = Σθ_i (L − x_i) = c S, S = Σ(L/2 − x_i)² = L²(n² − 1)/(12n), so Σθ_i² = δ²/S and the
+  seat's effective mass gains m_a = 2 a_h/S = 24 a_h n/(L²(n² − 1))
+  (both leaves; :func:`added_seat_mass`, 6.7 g at n = 24, 7e-5 of the 90 kg on the seat);
+* the cutoff: ω_a = 3 ω_cc, ω_cc = 4.730² √(EI/(μL⁴)) = 454 rad/s the clamped–clamped leaf's
+  first frequency (the leaves' own modes lie near it: 64–88 Hz): the first leaf modes gain
+  at most (1/3)² ≈ 11 % of modal mass (≈ 5 % in frequency; linearised, the 64 Hz mode moves
+  to 61 Hz), the seat mode 7e-5.  a_h = 2.41e-3 kg·m², a_x = 11.0 kg, ω_a = 1363 rad/s.
+  The rule is set by the cross-check against the FEM (3 %, 2 mm, 5 ms; the leaves' own modes
+  move the rebound's spring length): measured on 5 g / 250 ms, a_h alone at 3e-3 moved the
+  rebound by 0.8 mm, at 1e-2 by 2.4 mm (past the 2 mm tolerance); at this rule all nine cases
+  pass (worst 1.62 mm, 8 g / 100 ms).  The step is 2.2e-4 s, 59 times the bare chain's.
+
 Status: seats B and C are in the library and pass the MuJoCo ⇄ FEM cross-check.  Seat B
 runs with n = 24 elements per leaf in both solvers: at n = 16 (hinge correction on) the three
 hardest pulses differed by 1.6–3.9 mm in the rebound's extreme spring length (tolerance
 2 mm) at ~215 mm of leaf deflection, and both solvers were still converging there (the FEM's
 rebound moved 1.2 mm from n = 16 to 32 and 0.3 mm from 32 to 64; MuJoCo's up to 1.7 mm from
-16 to 24).  The price is speed: the stiff hinge modes of short segments set MuJoCo's step
-(3.7e-6 s at n = 24; the cost grows as n³), so a 1.3 s pulse takes one to two minutes on one core.
+16 to 24).  With the mass scaling the step no longer depends on n (it is 0.3/ω_a or more).
 """
 from __future__ import annotations
 
