@@ -315,6 +315,10 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     m.opt.timestep = h
     if initial_qpos is None and start == "static" and m.neq > 0 and h < REST_DT:
         q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
+    elif initial_qpos is None and start == "static" and m.neq > 0 and h > REST_DT:
+        # above REST_DT the run's closures have the time constant 2·h (MuJoCo's clamp): the rest
+        # state of those (seat B with its mass scaling: 1.4e-3 g of kick without this)
+        q0 = _cached_static(model, dt=h, qpos0=q0, eq_tc=2.0 * h)
     d = ph.d
     mujoco.mj_resetData(m, d)
     if q0 is not None:

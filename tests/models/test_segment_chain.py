@@ -93,14 +93,16 @@ def test_fem_beams_match_c17_with_axial_stiffness():
     assert v == pytest.approx(v_c17, rel=2e-3)
 
 
-def test_rest_state_is_solved_at_the_runs_step():
+@pytest.mark.parametrize("scaled", [False, True])
+def test_rest_state_is_solved_at_the_runs_step(scaled):
     # MuJoCo clamps an equality's time constant to 2·dt and a closure's rest violation scales
     # with its square: a rest state solved at another step would kick the welded leaf tip
     # (23 g of horizontal seat acceleration at n = 16 before this was fixed).  At rest with
     # no deck motion the seat must stay at rest.
     from sms_mj.engine.simulate import simulate
 
-    model = seat_from_structure(structure.parse(leaf.document("seatB", n=16), "seat B"), seat_node="S")
-    res = simulate(model, None, duration=0.02, record_bodies=False)
-    assert res.dt < 1e-4  # the case the fix is about
+    # bare chain: a step below the rest solve's 1e-4 s; mass-scaled (seat B's armature): above it
+    model = seat_from_structure(structure.parse(leaf.document("seatB", n=16, scaled=scaled), "seat B"), seat_node="S")
+    res = simulate(model, None, duration=0.02 if not scaled else 0.5, record_bodies=False)
+    assert (res.dt > 1e-4) if scaled else (res.dt < 1e-4)  # the cases the fix is about
     assert np.max(np.abs(res.seat_acc)) < 1e-3 * 9.81
