@@ -194,8 +194,11 @@ def test_seat_b_first_frequency_linearised_matches_the_fem():
     ({"axial_element": "frame1"}, "axial_element 'frame1' is a rigid beam"),
     ({"axial_element": "damper"}, "'axial_element': 'damper' is not a beam element"),
     ({"axial_k": -1.0}, "'axial_k'"),
+    ({"hinge_armature": -1.0}, "'hinge_armature': -1.0 is outside the accepted range 0–1000 kg·m²"),
+    ({"axial_armature": 2e3}, "'axial_armature': 2000.0 is outside the accepted range 0–1000 kg"),
+    ({"axial_element": None, "axial_k": None}, "'axial_armature': needs axial_element"),
 ])
-def test_bad_axial_slide_is_refused(tmp_path, change, needle):
+def test_bad_axial_slide_or_armature_is_refused(tmp_path, change, needle):
     doc = leaf.document("seatB", n=4)
     for k, v in change.items():
         if v is None:

@@ -10,8 +10,6 @@ References, computed here and not by the generator:
 * the step: by the Rayleigh quotient (M = M_body + diag(a_j), K = diag(k_j)) no mode of the
   joint springs is above ω_a = max √(k_j/a_j), so the chosen step is at least 0.3/ω_a."""
 import math
-import subprocess
-import sys
 
 import mujoco
 import numpy as np
@@ -24,7 +22,6 @@ from sms_mj.engine.physics import SeatPhysics
 from sms_mj.engine.simulate import static_equilibrium
 from sms_mj.models.from_structure import seat_from_structure
 from sms_mj.seats import leaf
-from sms_mj.seats.toml_text import dumps
 
 
 def _compiled(st):
@@ -121,24 +118,3 @@ def test_seat_b_step_is_above_the_armature_bound():
     pb.d.qpos[:] = static_equilibrium(bare)
     h0, _, _ = timestep.choose(bare, pb)
     assert h >= 50 * h0
-
-
-@pytest.mark.parametrize("change, needle", [
-    ({"hinge_armature": -1.0}, "'hinge_armature': -1.0 is outside the accepted range 0–1000 kg·m²"),
-    ({"axial_armature": 2e3}, "'axial_armature': 2000.0 is outside the accepted range 0–1000 kg"),
-    ({"axial_element": None, "axial_k": None}, "'axial_armature': needs axial_element"),
-])
-def test_bad_armature_is_refused(tmp_path, change, needle):
-    doc = leaf.document("seatB", n=4)
-    for k, v in change.items():
-        if v is None:
-            del doc["seat"]["mujoco"][k]
-        else:
-            doc["seat"]["mujoco"][k] = v
-    p = tmp_path / "b.toml"
-    p.write_text(dumps(doc))
-    r = subprocess.run([sys.executable, "-m", "sms_mj.cli", "simulate", "--seat", str(p), "--json", "--out",
-                        str(tmp_path / "o")], capture_output=True, text=True)
-    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
-    assert needle in r.stderr
-    assert not (tmp_path / "o").exists()
