@@ -7,8 +7,9 @@ and rates (sensors) are then checked sample by sample with :func:`needed_step`, 
 each sample's springs allow (a compiled loop over the laws' own scalar kernels).  If a
 sample allows less than h, the chunk is cut one sample before it (the step before the
 zone), the state is rewound to there and the run goes on at the largest level h_L/2^k that
-sample allows (at least the reference step h_S; h_S itself where a hard-zone boundary or a
-force jump is within reach); after a cut the chunks start at 8 steps and double, so a wrong
+sample allows (at least the reference step h_S; h_S itself where a force jump of the law, or
+its own limit, is within reach); no chunk runs across a breakpoint of the deck input (it
+ends on it, with one short step where needed); after a cut the chunks start at 8 steps and double, so a wrong
 guess costs little, and each accepted chunk's last sample sets how far the step goes back
 up.  Samples come out at non-uniform times; :func:`resample` puts them on the uniform grid
 of h_S with a cubic spline (its error on a mode of frequency f is about (2π f h)⁴/384 of the
@@ -24,7 +25,8 @@ import numpy as np
 
 from sms_mj.engine import timestep as _timestep
 
-LARGE_CHUNK_S = 0.05  # s: the optimistic chunk (and the cadence of the stop check)
+LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
+STOP_EVERY_S = 0.05  # s: the cadence of the stop check (on the samples within a chunk)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
 PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
 GROWTH = 2  # the chunk grows by this factor per accepted chunk
@@ -95,7 +97,9 @@ def _need_loop(kernel, zone_kernel, nparams):
                f"            x = L[i] + q * reach\n"
                f"            e = eps * max(1.0, abs(x))\n"
                f"            k = abs(kernel(x + e, V[i], {ps}) - kernel(x - e, V[i], {ps})) / (2.0 * e)\n"
-               f"            if k > kmax:\n"
+               f"            if k != k:\n"  # past the law's own limit (a zero gas column): not smooth
+               f"                crossed = True\n"
+               f"            elif k > kmax:\n"
                f"                kmax = k\n"
                + (f"            z = zone(x, {ps})\n"
                   f"            if not jumps and abs(z) < 2.0:\n"
@@ -116,7 +120,8 @@ def _need_loop(kernel, zone_kernel, nparams):
 class _Checked:
     """The springs a run must check, prepared once: (index, compiled loop, parameters, m_eff,
     has a force jump); springs without zones whose largest stiffness allows h_large
-    everywhere, and dampers, are left out."""
+    everywhere, and dampers, are left out (a law with zones can stiffen past its
+    ``max_stiffness``: a gas spring beyond 10 % of its stroke)."""
 
     def __init__(self, model, meff, h_large):
         acc = _timestep.HOT
@@ -125,9 +130,12 @@ class _Checked:
             if not el.is_spring or not np.isfinite(meff[i]):
                 continue
             jumps = getattr(el.module, "force_jump", None) is not None
-            zk = getattr(el.module, "zone_kernel", None)
-            if not (jumps or zk) and el.max_stiffness() <= meff[i] * (acc / h_large) ** 2:
+            zoned = getattr(el.module, "zone_kernel", None)
+            # only a law without zones is bounded by its max_stiffness (a gas spring stiffens
+            # without bound past its bottoming zone)
+            if not (jumps or zoned) and el.max_stiffness() <= meff[i] * (acc / h_large) ** 2:
                 continue
+            zk = zoned if jumps else None  # zone crossings force h_small only where the force jumps
             p = el.param_tuple()
             self.items.append((i, _need_loop(el.module.force_kernel, zk, len(p)), p, float(meff[i]), jumps))
 
@@ -138,11 +146,11 @@ def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
     L, V: (n, n_elements) element lengths (m) and rates (m/s); h: the step being taken (it sets
     the reach ±2|V|h probed around each length).  For each spring e: HOT·√(m_eff,e/k_e), k_e
     the largest tangent stiffness at five probes within the reach
-    (:data:`~sms_mj.engine.timestep.HOT`); where the reach crosses a hard-zone boundary
-    (bottoming, a stop), or any zone boundary of a law with a force jump, h_small (the
-    reference step, which resolves the jumps and places the zone entries as the reference
-    path does).  Springs without zones whose largest stiffness allows h_large everywhere are
-    skipped."""
+    (:data:`~sms_mj.engine.timestep.HOT`), m_eff the constrained effective mass; h_small
+    (the reference step, which resolves the jumps) where the reach crosses any zone boundary
+    of a law with a force jump, or where a probe lies past the law's own limit (no finite
+    force there).  Springs without zones whose largest stiffness allows h_large everywhere
+    are skipped."""
     n = L.shape[0]
     out = np.full(n, float(h_large))
     checked = checked or _Checked(model, meff, h_large)
@@ -159,12 +167,16 @@ def hot(model, L, V, meff, h_large, *, h_small=0.0):
     return needed_step(model, L, V, meff, h_large, h_small=h_small, h_large=h_large) < h_large * (1 - 1e-9)
 
 
-def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0):
+def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0, breaks=None):
     """Step ``m``/``d`` for ``duration`` s (on until a step starts at or after it) by the rule
     above, the step following the state: each chunk is taken at the current step h; the first sample whose :func:`needed_step` is
     below h cuts it one sample before, and the run goes on from there at the step that sample
     needs (at least h_small, where nothing is rejected); after an accepted chunk the step
     becomes what its last sample allows.
+
+    breaks: optional sorted times (s from the start) that no step crosses: a chunk that would
+    reach past the next one ends on it, with one short step where fewer than one step of h
+    is left (:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`).
 
     Returns (t (N,) s, sensordata (N, nsensordata), qpos (N, nq), small_steps, large_steps):
     the sensors of the state each step starts from, at that state's time; small steps are all
@@ -184,6 +196,10 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     h = h_large
     n_chunk = max(1, int(round(LARGE_CHUNK_S / h_large)))
     end = t0 + (duration + h_large) * (1 + 1e-12)  # the last step then starts at or after ``duration``
+    tiny = 1e-6 * h_small  # s: a breakpoint closer than this to the current time is reached
+    if breaks is not None:
+        breaks = np.asarray(breaks, dtype=float) + t0
+    next_check = t0 + stop_after  # s: the next sample the stop is asked about
 
     def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
         return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
@@ -196,7 +212,17 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
             h = max(h_small, left)
         chunk = LARGE_CHUNK_S if h >= h_large else SMALL_CHUNK_S
         nstep = max(1, min(n_chunk, int(round(chunk / h)), int(math.floor(left / h + 0.5))))
-        m.opt.timestep = h
+        h_take = h
+        if breaks is not None:  # no step across a breakpoint of the input: the chunk ends on it
+            now = float(state[0])
+            b = int(np.searchsorted(breaks, now + tiny, side="right"))
+            if b < breaks.size and now + nstep * h > breaks[b] + tiny:
+                k = int(math.floor((breaks[b] - now) / h + 1e-9))
+                if k >= 1:
+                    nstep = k
+                else:  # one short step onto it
+                    nstep, h_take = 1, float(breaks[b] - now)
+        m.opt.timestep = h_take
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
         L, V = lv(sens if h > h_small else sens[-1:])
@@ -220,13 +246,28 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
             ts.append(np.concatenate([state[:1], st[:keep - 1, 0]]))
             sds.append(sens[:keep])
             qps.append(np.vstack([state[None, 1:1 + m.nq], st[:keep - 1, 1:1 + m.nq]]))
-            counts["large" if h >= h_large else "small"] += keep
+            counts["large" if h_take >= h_large else "small"] += keep
         state = st[keep - 1].copy() if keep else state
         h = h_next
         if not np.all(np.isfinite(state)):
             break
-        if stop is not None and keep and float(state[0]) - t0 >= stop_after and stop(ph, sens[keep - 1]):
-            break
+        if stop is not None and keep:  # on the kept samples, every STOP_EVERY_S from stop_after
+            t_row = ts[-1]  # the times of the states sens[:keep] belong to
+            hit = None
+            for i in np.flatnonzero(t_row >= next_check - tiny):
+                if t_row[i] < next_check - tiny:
+                    continue
+                if stop(ph, sens[i]):
+                    hit = i
+                    break
+                next_check = float(t_row[i]) + STOP_EVERY_S
+            if hit is not None:
+                cut = keep - (hit + 1)  # drop the samples after the stop
+                if cut:
+                    ts[-1], sds[-1], qps[-1] = ts[-1][:hit + 1], sds[-1][:hit + 1], qps[-1][:hit + 1]
+                    counts["large" if h_take >= h_large else "small"] -= cut
+                state = st[hit].copy()
+                break
     mujoco.mj_setState(m, d, state, spec)
     if not ts:
         return np.zeros(0), np.zeros((0, m.nsensordata)), np.zeros((0, m.nq)), 0, 0

@@ -33,6 +33,7 @@ ZERO, HALF_SINE, SAMPLED = 0, 1, 2
 MAGIC = 7263105.0
 LAYOUT_VERSION = 1
 HEADER = 24  # numeric slots before the sample arrays
+BREAK_TOL = 0.01  # a breakpoint of the input (DeckExcitation.breakpoints): share of the peak's velocity change in one step
 
 
 @dataclass(frozen=True)
@@ -168,6 +169,30 @@ class DeckExcitation:
     @property
     def is_active(self):
         return any(getattr(self, n) is not None for n in CHANNELS)
+
+    def breakpoints(self, h):
+        """Times (s, sorted, shape (k,)) at which the input is not smooth on the scale of a
+        step h: each half-sine's start and end (its slope jumps there), and each sample of a
+        sampled channel where the slope of its piecewise-linear interpolant changes by more
+        than BREAK_TOL·peak/h, peak the channel's largest |value| (a jump or a kink that,
+        taken inside one step h, would misplace more than BREAK_TOL of the velocity change
+        the peak acceleration makes in that step), with the record's first and last sample.
+        A smooth record sampled at spacing Δt has slope changes of about a·ω²·Δt, so only
+        its content above ω = √(BREAK_TOL/(Δt·h)) makes breakpoints."""
+        out = []
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                out += [v.start, v.end]
+            elif v is not None:
+                t = self.t
+                peak = float(np.max(np.abs(v)))
+                out += [t[0], t[-1]]
+                if peak > 0 and t.size > 2:
+                    slope = np.diff(v) / np.diff(t)
+                    kink = np.abs(np.diff(slope))
+                    out += list(t[1:-1][kink * h > BREAK_TOL * peak])
+        return np.unique(np.asarray(out, dtype=float))
 
     def shortest_feature(self):
         """Shortest time scale of the input (pulse duration or sample spacing), s."""

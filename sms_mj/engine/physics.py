@@ -64,18 +64,37 @@ class SeatPhysics:
             for body, f in self.model.loads.items():
                 self.d.xfrc_applied[self.m.body(body).id, :3] = f
 
-    def effective_masses(self):
-        """Mass seen along each element, 1/(J M⁻¹ Jᵀ), kg, shape (n_elements,)."""
+    def effective_masses(self, *, constrained=False):
+        """Mass seen along each element, kg, shape (n_elements,): 1/(J M⁻¹ Jᵀ), J the element's
+        length Jacobian (1, nv) and M the joint-space mass matrix, at the current state.
+
+        constrained: the mass along the motions the equality constraints (the linkage's
+        closures) allow instead, 1/(J N (Nᵀ M N)⁻¹ Nᵀ Jᵀ), N (nv, nv − rank) an orthonormal
+        basis of the null space of the equality rows of the constraint Jacobian.  On a
+        closed linkage this is the mass that the element's stiffness k actually acts on:
+        for one remaining degree of freedom √(k/m) is the linearised mode's frequency
+        exactly, where the unconstrained mass (a lower bound, every link free) can be
+        two orders of magnitude smaller.  inf where the closures hold the element's length
+        fixed (J N = 0) or where it moves nothing."""
         mujoco.mj_forward(self.m, self.d)
         J = np.zeros((self.m.ntendon, self.m.nv))
         mujoco.mju_sparse2dense(J, self.d.ten_J, self.m.ten_J_rownnz, self.m.ten_J_rowadr, self.m.ten_J_colind)
-        out = []
-        for tid in self.tendon_ids:
-            x = np.zeros((1, self.m.nv))
-            mujoco.mj_solveM(self.m, self.d, x, J[tid:tid + 1])
-            inv = float(J[tid] @ x[0])
-            out.append(1.0 / inv if inv > 0 else np.inf)
-        return np.array(out)
+        Je = J[self.tendon_ids]  # (n_elements, nv)
+        x = np.zeros_like(Je)
+        mujoco.mj_solveM(self.m, self.d, x, Je)
+        inv = np.einsum("ij,ij->i", Je, x)  # J M⁻¹ Jᵀ per element
+        if constrained:
+            from sms_mj.engine.timestep import equality_null_space
+
+            N = equality_null_space(self.m, self.d, forward=False)
+            M = np.zeros((self.m.nv, self.m.nv))
+            mujoco.mj_fullM(self.m, self.d, M)
+            JN = Je @ N  # (n_elements, nv − rank)
+            inv_c = np.einsum("ij,ji->i", JN, np.linalg.solve(N.T @ M @ N, JN.T)) if N.shape[1] else np.zeros(len(inv))
+            # a length the closures fix (J N = 0 to rounding) moves no mass along the allowed motions
+            inv = np.where(inv_c > 1e-12 * inv, inv_c, 0.0)
+        with np.errstate(divide="ignore"):
+            return np.where(inv > 0, 1.0 / np.where(inv > 0, inv, 1.0), np.inf)
 
     def seat_acceleration(self, deck_state, rel_pos, rel_vel, rel_acc):
         """Absolute seat acceleration in deck axes, m/s², shape (n, 3).

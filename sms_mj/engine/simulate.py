@@ -227,6 +227,7 @@ class Result:
     lowpass_hz: float | None = None
     stepping: str = "reference"
     dt_large: float | None = None  # s, the large step of the adaptive path (None: reference)
+    dt_small: float | None = None  # s, the small (reference) step; dt is the output grid's step
     steps: dict | None = None  # {"small": n, "large": n} steps taken
     _summary: Summary | None = None
 
@@ -257,6 +258,29 @@ def _events(model, t, zones):
     return out
 
 
+def compiled_for(model, deck, integrator, cache=None):
+    """A compiled ``MjModel`` of ``model`` driven by ``deck`` (integrator ``integrator``, step
+    1 ms until set).  With a ``cache`` dict: the model is compiled once per integrator, with
+    room for the deck block (doubled when a longer deck comes), and each call returns a copy
+    of that template with ``deck``'s block written into its ``sms_mj`` numeric field (the
+    callback reads the block's own sample count, so the slots past it are unused)."""
+    if cache is None:
+        return model.compile(deck=deck, dt=1e-3, integrator=integrator)
+    import copy
+
+    block = model.deck_block(deck)
+    tpl = cache.get(integrator)
+    if tpl is None or tpl.numeric("sms_mj").size[0] < block.size:
+        size = max(block.size, 2 * int(tpl.numeric("sms_mj").size[0]) if tpl is not None else 0)
+        tpl = cache[integrator] = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
+    m = copy.copy(tpl)
+    num = m.numeric("sms_mj")
+    adr, size = int(m.numeric_adr[num.id]), int(num.size[0])
+    m.numeric_data[adr:adr + size] = 0.0
+    m.numeric_data[adr:adr + block.size] = block
+    return m
+
+
 STEPPING = ("adaptive", "reference")
 # the work a run may ask for without ``allow_large``: steps of the fixed step, and the memory
 # of its result arrays (sensor data, positions, bodies, element histories), bytes
@@ -281,7 +305,8 @@ def check_work(model, m, *, duration, h, record_bodies, allow_large=False):
 
 def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
              start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
-             initial_qpos=None, stop=None, stop_after=0.0, stepping="adaptive", allow_large=False):
+             initial_qpos=None, stop=None, stop_after=0.0, stepping="adaptive", allow_large=False,
+             output_dt=None, compiled_cache=None):
     """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
 
     duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
@@ -294,6 +319,12 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     zone, smaller ones where one is (:mod:`sms_mj.engine.adaptive`), output on the uniform
     grid of the small step; ``"reference"``: the step from the stiffest element throughout.  A given
     ``dt``, or step loads, mean the reference path.
+    output_dt: the adaptive path's output grid step, s (None: the small step h_S; at least
+    h_S): the histories are resampled onto 0, output_dt, … (a sweep reads its windows at its
+    1 kHz record rate).  The reference path's output is its own step.
+    compiled_cache: optional dict the caller keeps over several runs of one unchanged
+    ``model`` (a sweep's windows): the model is compiled once into it and each run gets a
+    copy with its own deck written in (:func:`compiled_for`).
     allow_large: run even when the step count or the result memory exceed
     :data:`MAX_STEPS` / :data:`MAX_BYTES` (refused otherwise, before anything is allocated).
     start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).
@@ -305,6 +336,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         duration = model.run_duration(deck)
     if not (np.isfinite(duration) and duration > 0):
         raise InputError(f"duration {duration!r} s is out of range: accepted duration > 0 s")
+    if output_dt is not None and not (np.isfinite(output_dt) and output_dt > 0):
+        raise InputError(f"output_dt {output_dt!r} s is out of range: accepted output_dt > 0 s")
     if stepping not in STEPPING:
         raise InputError(f"stepping {stepping!r}: accepted {', '.join(STEPPING)}")
     integ = integrator.upper()
@@ -314,7 +347,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         q0 = np.asarray(initial_qpos, float)
     else:
         q0 = _cached_static(model) if start == "static" else None
-    m = model.compile(deck=deck, dt=1e-3, integrator=integ)
+    m = compiled_for(model, deck, integ, compiled_cache)
     ph = SeatPhysics(model, m)
     if q0 is not None:
         ph.d.qpos[:] = q0
@@ -337,10 +370,14 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     # the adaptive rule is RK4's (its bounds were measured with RK4): another integrator, a
     # given step or applied loads take the reference path
     if stepping == "adaptive" and dt is None and integ == "RK4" and not np.any(d.xfrc_applied):
-        meff = ph.effective_masses()
+        meff = ph.effective_masses(constrained=True)
         h_large = _timestep.large_step(model, ph, meff, h_small=h, shortest=deck.shortest_feature())
+    h_out = h
     if h_large is not None:
         from sms_mj.engine import adaptive
+
+        if output_dt is not None:
+            h_out = max(h, float(output_dt))
 
         # the closures' time constant (MuJoCo clamps it to 2·step) held at one value on every
         # step, so that changing the step does not change the constraint dynamics (a kick)
@@ -355,7 +392,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             d.qpos[:] = q0
         t_raw, sd_raw, qp_raw, n_small, n_large = adaptive.step(m, d, model, ph, duration=duration, h_small=h,
                                                                 h_large=h_large, meff=meff, stop=stop,
-                                                                stop_after=stop_after)
+                                                                stop_after=stop_after,
+                                                                breaks=deck.breakpoints(h_large))
         m.opt.timestep = h
         if t_raw.size and np.all(np.isfinite(sd_raw)):
             # the absolute seat acceleration is formed at the steps' own times (the deck there,
@@ -363,8 +401,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             # sharp features smeared over a large step to the deck's exact ones (a bump)
             acc_raw = absolute_acceleration(deck.evaluate(t_raw), ph.sensor("seat_pos", sd_raw),
                                             ph.sensor("seat_vel", sd_raw), ph.sensor("seat_acc", sd_raw))
-            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h)
-            cols = cols[:int(round(duration / h)) + 1]  # the reference path's samples: 0, h, …, duration
+            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h_out)
+            cols = cols[:int(round(duration / h_out)) + 1]  # the reference path's samples (h_out = h): 0, h, …, duration
             sd, qp = cols[:, :m.nsensordata], cols[:, m.nsensordata:m.nsensordata + m.nq]
             seat_acc_ada = cols[:, m.nsensordata + m.nq:]
         else:
@@ -379,20 +417,21 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
     if any(bad) or not np.all(np.isfinite(sd)):
         k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
-        where = f" at t = {k * h:.4g} s" if k is not None else ""
+        where = f" at t = {k * h_out:.4g} s" if k is not None else ""
         said = f"; MuJoCo: {messages.last()}" if messages.count() > n_warned else ""
         raise InstabilityError(
             f"simulation of {model.name!r} became unstable{where} (MuJoCo warnings {bad}{said}, dt = {h:.3g} s, "
             f"stiffest element '{name}', ω_max = {w:.4g} rad/s at the start); "
             f"retry with dt {h / 4:.3g} or less, or check that no element is driven past its limits")
-    t = np.arange(n) * h
+    t = np.arange(n) * h_out
     ds = deck.evaluate(t)
     rel_pos = ph.sensor("seat_pos", sd)
     rel_vel = ph.sensor("seat_vel", sd)
     rel_acc = ph.sensor("seat_acc", sd).copy()
-    seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
-    if h_large is not None and seat_acc_ada is not None and seat_acc_ada.shape == seat_acc.shape:
+    if h_large is not None and seat_acc_ada is not None and seat_acc_ada.shape == rel_acc.shape:
         seat_acc = seat_acc_ada
+    else:
+        seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
     L = np.stack([ph.sensor(f"{e.name}_length", sd)[:, 0] for e in model.elements], axis=1)
     V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
     F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
@@ -402,7 +441,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         # one step, i.e. a cusp where the length rate flips sign
         k = int(np.argmin(L[:, i]))
         vk = max(abs(V[max(k - 1, 0), i]), abs(V[min(k + 1, n - 1), i]))
-        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h:
+        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h_out:
             raise InstabilityError(
                 f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
                 "its end points passed through each other, so the result would be wrong; "
@@ -411,14 +450,14 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     if model.angle_joint is not None:
         angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset
     if lowpass_hz:
-        seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
-        rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
-    res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
+        seat_acc = lowpass(seat_acc, fs=1.0 / h_out, cutoff_hz=lowpass_hz, order=lowpass_order)
+        rel_acc = lowpass(rel_acc, fs=1.0 / h_out, cutoff_hz=lowpass_hz, order=lowpass_order)
+    res = Result(model=model, t=t, dt=h_out, omega_max=w, stiffest=name, deck=ds,
                  deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
                  seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
                  lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
                  qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
-                 dt_large=h_large, steps=steps)
+                 dt_large=h_large, steps=steps, dt_small=h)
     return res
 
 

@@ -19,22 +19,34 @@ h·ω_max above the integrator's stability bound is refused.
 
 Adaptive stepping (``stepping="adaptive"``, :mod:`sms_mj.engine.adaptive`): the step above
 (the small step h_S, from the bottomed stiffness) is needed only where an element is in or
-near a stiff zone.  Elsewhere the run takes the large step
+near a stiff zone.  The adaptive path measures every element on the mass it really moves:
+the constrained effective mass m_c = 1/(J N (Nᵀ M N)⁻¹ Nᵀ Jᵀ), N the motions the closures
+(equality constraints) allow (``SeatPhysics.effective_masses(constrained=True)``).  On a
+closed linkage the unconstrained mass above treats every link as free and is far smaller
+(seat A gas: 2.4–3.0 kg against 540–690 kg along the gas spring); for seat A, one degree
+of freedom once closed, √(k/m_c) is the linearised mode's frequency itself (25.5 rad/s at
+150 %, where √(k/m_eff) said 386).  Elsewhere the run takes the large step
 
     h_L = min(LARGE_MAX = 4 ms, 2.0/λ_d, 0.3/ω_j, HOT/(2 ω_rest), shortest input feature/50),
 
-λ_d the largest damper rate c/m_eff (RK4 is stable on a decaying mode up to h·λ = 2.78; the
-mode is a light part's, gone within a few steps either way), ω_j the joints' own springs,
-ω_rest = max √(k(L_0)/m_eff) of the springs at the starting (rest) state, so that the rest
-state is well inside the bound below.  The bound that decides: at a sample (tendon length
-L, rate V) a spring allows the step HOT·√(m_eff/k), HOT = 1.0, k its largest tangent
-stiffness at five probes in L ± 2|V|h (the reach of the next step, twice); where the reach
-crosses a hard-zone boundary (the bottoming or a stop), or any zone boundary of a law with
-a force jump, it allows only h_S (which resolves the jumps and places the zone entries
-where the reference path does).  HOT, LARGE_MAX and the damper bound are measured values,
-not derived ones: on issue 13's comparison sets (README, "Adaptive against reference") they
-keep every impact within the bounds; HOT = 0.3 (the accurate bound above) gave the same
-answers on the design pulses at more cost.
+λ_d the largest damper rate c/m_c (RK4 is stable on a decaying mode up to h·λ = 2.78), ω_j
+the joints' own springs, ω_rest = max √(k(L_0)/m_c) of the springs at the starting (rest)
+state, so that the rest state is well inside the bound below.  The bound that decides: at a
+sample (tendon length L, rate V) a spring allows the step HOT·√(m_c/k), HOT = 0.3 (RK4's
+accurate bound, as for h_S), k its largest tangent stiffness at five probes in L ± 2|V|h
+(the reach of the next step, twice); a probe past the law's own limit (a zero gas column:
+no finite force) allows only h_S; where the reach crosses a zone boundary of a law with a
+force jump (the legacy bottoming) it allows only h_S, which resolves the jump.  The other
+laws are continuous in force and stiffness at their zone boundaries (cubic stiffness
+transitions, the gas law's Hermite cubic and smoothstep stop; a test checks every library
+seat's), so there the stiffness bound alone sets the step.  A spring is left unchecked only
+where its law has no zones and its largest stiffness allows h_L (a gas spring's
+``max_stiffness``, taken at 10 % of the stroke, is not a bound: it stiffens without limit
+past it).  The input: no step is taken across a breakpoint of the deck input
+(:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`: a half-sine's ends, a sampled
+channel's jumps and kinks); a chunk ends on each, with one short step where needed, so that
+RK4 integrates a smooth input within every step (a sea state's free fall starts with a jump
+of 1 g: stepped across at 4 ms it moved seat peaks by up to 1 %).
 The first sample of an optimistic chunk that allows less than the current step cuts the
 chunk one sample before it; from there the run steps at the largest of h_L, h_L/2, h_L/4, …
 that sample allows (at least h_S), and goes back up as far as the last sample of an accepted
@@ -48,7 +60,9 @@ constant that follows the step kicks the linkage at each change of step (10⁶ g
 with a legacy coil, whose jump rule puts h_S at 2.5 µs).  The absolute seat acceleration is
 formed at the steps' own times and then resampled (resampling the relative one and adding
 the deck on the fine grid left a bump of up to 4 % where the sampled deck has a sharp
-feature).
+feature).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
+keep every impact within its bounds; HOT = 1.0 on the constrained mass missed a deep gas
+bottoming on a design pulse by 3.4 %.
 """
 from __future__ import annotations
 
@@ -64,7 +78,7 @@ LARGE_MAX = 4e-3  # s: the largest step of the adaptive path
 DAMP_ACCURATE = 2.0  # h·λ bound of a damper's rate c/m_eff on the large step (RK4 is stable to 2.78 on a decaying mode; measured, see README)
 FEATURE_STEPS = 50  # large steps per shortest input feature
 REST_MARGIN = 2.0  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot
-HOT = 1.0  # h·ω bound of a spring's tangent stiffness on an adaptive step (the detector; measured, see README)
+HOT = 0.3  # h·ω bound of a spring's tangent stiffness on its constrained mass, on an adaptive step (the detector)
 LARGE_GAIN = 1.5  # the adaptive path is taken only where h_L > LARGE_GAIN·h_S
 
 
@@ -121,19 +135,29 @@ def joint_stiffest(m, d):
     mujoco.mj_fullM(m, d, M)
     # restrict to the motions the equality constraints allow (a welded closing segment does not
     # rotate against what it is welded to)
-    rows = np.flatnonzero(d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
-    N = np.eye(m.nv)
-    if rows.size:
-        J = d.efc_J.reshape(d.nefc, m.nv)[rows] if d.efc_J.size == d.nefc * m.nv else _dense_efc_J(m, d)[rows]
-        _, sv, vt = np.linalg.svd(J)
-        rank = int(np.sum(sv > 1e-9 * (sv[0] if sv.size else 1.0)))
-        N = vt[rank:].T
+    N = equality_null_space(m, d, forward=False)
     K = np.diag(k)
     lam, vec = np.linalg.eig(np.linalg.solve(N.T @ M @ N, N.T @ K @ N))
     i = int(np.argmax(lam.real))
     dof = int(np.argmax(np.abs(N @ vec[:, i].real)))
     jnt = int(m.dof_jntid[dof])
     return float(np.sqrt(max(lam.real[i], 0.0))), mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, jnt)
+
+
+def equality_null_space(m, d, *, forward=True):
+    """(nv, nv − rank): an orthonormal basis of the joint velocities that the equality
+    constraints (the closures) allow at the current state (the identity without any)."""
+    import mujoco
+
+    if forward:
+        mujoco.mj_forward(m, d)
+    rows = np.flatnonzero(d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    if not rows.size:
+        return np.eye(m.nv)
+    J = d.efc_J.reshape(d.nefc, m.nv)[rows] if d.efc_J.size == d.nefc * m.nv else _dense_efc_J(m, d)[rows]
+    _, sv, vt = np.linalg.svd(J)
+    rank = int(np.sum(sv > 1e-9 * (sv[0] if sv.size else 1.0)))
+    return vt[rank:].T
 
 
 def _dense_efc_J(m, d):
@@ -173,7 +197,7 @@ def _down(x, digits=3):
 def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
     """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
     would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
-    (``physics.effective_masses()`` at the starting state)."""
+    (``physics.effective_masses(constrained=True)`` at the starting state)."""
     lam_d = 0.0
     for el, me in zip(model.elements, meff):
         if not el.is_spring and np.isfinite(me):

@@ -137,11 +137,13 @@ class SeatModel:
     def springs(self):
         return [e for e in self.elements if e.is_spring]
 
-    def spec(self, *, deck: _deck.DeckExcitation | None = None, dt=1e-3, integrator="RK4"):
+    def spec(self, *, deck: _deck.DeckExcitation | None = None, dt=1e-3, integrator="RK4", numeric_size=0):
+        """The model's ``MjSpec``; ``numeric_size``: the deck block's slots at least (zero
+        padded, so that a longer deck can be written into the compiled model later)."""
         spec = mujoco.MjSpec()
         spec.modelname = self.name
-        block = (deck or _deck.DeckExcitation()).pack()
-        block[3] = self.gravity  # m/s², the model's own (a structure file states its gravity)
+        block = self.deck_block(deck)
+        block = np.concatenate([block, np.zeros(max(0, int(numeric_size) - block.size))])
         spec.add_numeric(name="sms_mj", data=block.tolist())
         spec.nuser_tendon = NUSER_TENDON
         spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
@@ -169,9 +171,15 @@ class SeatModel:
             eq.solimp = list(self.equality_solimp)
         return spec
 
-    def compile(self, *, deck=None, dt=1e-3, integrator="RK4"):
+    def compile(self, *, deck=None, dt=1e-3, integrator="RK4", numeric_size=0):
         """Compiled ``MjModel`` for this description and deck excitation."""
-        return self.spec(deck=deck, dt=dt, integrator=integrator).compile()
+        return self.spec(deck=deck, dt=dt, integrator=integrator, numeric_size=numeric_size).compile()
+
+    def deck_block(self, deck=None):
+        """The ``sms_mj`` numeric block of ``deck`` for this model (its own gravity), (k,)."""
+        block = (deck or _deck.DeckExcitation()).pack().copy()
+        block[3] = self.gravity  # m/s², the model's own (a structure file states its gravity)
+        return block
 
     def without_dampers(self):
         """The same model with its damper elements removed (for free-vibration analyses)."""

@@ -2,6 +2,8 @@
 outputs at 10 Hz and 5 Hz; the impact segmentation conditions deck records with it)."""
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from scipy import signal
 
@@ -21,5 +23,10 @@ def lowpass(x, *, fs, cutoff_hz, order=4, axis=0):
     if not (np.isfinite(cutoff_hz) and LOWPASS_MIN_HZ <= cutoff_hz < 0.5 * fs):
         raise InputError(f"lowpass_hz {cutoff_hz!r} is out of range: accepted {LOWPASS_MIN_HZ:g} ≤ lowpass_hz < "
                          f"{0.5 * fs:g} Hz (Nyquist, half the sampling rate)")
-    sos = signal.butter(order, cutoff_hz, btype="low", fs=fs, output="sos")
-    return signal.sosfiltfilt(sos, x, axis=axis)
+    return signal.sosfiltfilt(_butter(int(order), float(cutoff_hz), float(fs)).copy(), x, axis=axis)
+
+
+@functools.lru_cache(maxsize=64)
+def _butter(order, cutoff_hz, fs):
+    """The low-pass's second-order sections (a sweep filters every window at one rate)."""
+    return signal.butter(order, cutoff_hz, btype="low", fs=fs, output="sos")

@@ -5,15 +5,18 @@ import pytest
 
 import sms_mj
 from sms_mj.engine import adaptive
+from sms_mj.engine.physics import SeatPhysics
 from sms_mj.engine.simulate import simulate
 
 # (seat, setting, pulse): gas at 100 % does not bottom under 2 g / 300 ms and bottoms under
 # 8 g / 100 ms; at 150 % it rests on its extension stop; the coil seat (cubic stops) bottoms
 # under both; seat D is the rail principle; "legacy" is seat A coil with a legacy (jumping)
 # bottoming coil (reference step 2.5e-6 s: a short run)
+# under 7 g / 150 ms the gas at 50 % bottoms deep (1.7 mm of stroke left, 88 g unfiltered),
+# far past its law's max_stiffness (the stiffness at 10 % of the stroke)
 CASES = [("seatA-gas", 100, (2, 300)), ("seatA-gas", 100, (8, 100)), ("seatA-gas", 50, (5, 250)),
-         ("seatA-gas", 150, (3, 200)), ("seatA-coil", None, (3, 200)), ("seatD", None, (6, 200)),
-         ("legacy", None, (8, 100))]
+         ("seatA-gas", 50, (7, 150)), ("seatA-gas", 150, (3, 200)), ("seatA-coil", None, (3, 200)),
+         ("seatD", None, (6, 200)), ("legacy", None, (8, 100))]
 
 
 def _legacy_coil():
@@ -48,8 +51,16 @@ def test_adaptive_matches_reference(seat, setting, pulse):
     assert abs(b.min_spring_length_m - a.min_spring_length_m) <= 5e-4
     assert abs(b.max_spring_length_m - a.max_spring_length_m) <= 5e-4
     assert b.bottoming_events == a.bottoming_events
-    if a.bottoming_events and seat != "seatD":
-        assert ada.steps["small"] > 0  # seat A's stops are too stiff for the large step
+    # small steps where (and only where) the detector calls the reference's own states hot
+    ph = SeatPhysics(model, model.compile())
+    ph.d.qpos[:] = ref.qpos[0]
+    meff = ph.effective_masses(constrained=True)
+    need = adaptive.needed_step(model, ref.lengths, ref.rates, meff, ada.dt_large, h_small=ref.dt,
+                                h_large=ada.dt_large)
+    if need.min() < 0.5 * ada.dt_large:
+        assert ada.steps["small"] > 0
+    if seat == "seatA-gas" and pulse == (7, 150):
+        assert need.min() == ref.dt  # the deep bottoming needs the reference step itself
     if seat == "legacy":
         assert a.bottoming_events > 0  # the jump is crossed (the closures' time constant held)
 
@@ -169,3 +180,101 @@ def test_sea_window_with_a_sharp_deck_feature_matches_reference():
     assert out[1].stepping == "adaptive"
     a, b = (r.seat_acc[:, 2].max() / G for r in out)
     assert abs(b - a) <= max(0.01 * a, 0.05)
+
+
+def test_constrained_effective_mass_is_the_kinetic_energy_of_the_linkage():
+    """Seat A is one degree of freedom once its closures hold: moving at spring length rate V,
+    its kinetic energy is ½ m V², m the constrained effective mass along the spring.  Checked
+    against the kinetic energy ½ q̇ᵀ M q̇ of a simulated state (q̇ from the positions by
+    central differences), and far above the unconstrained mass 1/(J M⁻¹ Jᵀ)."""
+    import mujoco
+
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    res = simulate(model, sms_mj.half_sine(peak_g=4, duration_ms=150), record_bodies=False, stepping="reference")
+    gas = res.element_names.index("gas")
+    k = int(np.argmax(np.abs(res.rates[:, gas])))  # fastest compression
+    qdot = (res.qpos[k + 1] - res.qpos[k - 1]) / (2 * res.dt)
+    ph = SeatPhysics(model, model.compile())
+    ph.d.qpos[:] = res.qpos[k]
+    mujoco.mj_forward(ph.m, ph.d)
+    M = np.zeros((ph.m.nv, ph.m.nv))
+    mujoco.mj_fullM(ph.m, ph.d, M)
+    V = res.rates[k, gas]
+    m_energy = float(qdot @ M @ qdot) / V ** 2
+    m_c = ph.effective_masses(constrained=True)[gas]
+    assert m_c == pytest.approx(m_energy, rel=2e-3)
+    assert m_c > 50 * ph.effective_masses()[gas]
+
+
+@pytest.mark.parametrize("seat,setting", [("seatA-gas", 50), ("seatA-gas", 150), ("seatA-coil", None),
+                                          ("seatD", None), ("seatE", None)])
+def test_zone_boundaries_of_laws_without_jumps_are_smooth(seat, setting):
+    """The detector lets the stiffness bound alone set the step across a zone boundary of a
+    law without a force jump: that rests on the force and its slope being continuous there.
+    At each boundary of each such spring of the library seats (found by bisection on the
+    zone) the force does not jump and the one-sided stiffnesses agree to 1e-4 of the law's
+    largest stiffness (a stiffness step would differ by about all of it)."""
+    model = sms_mj.load_model(seat, **({"setting_pct": setting} if setting else {}))
+    n = 0
+    for el in model.elements:
+        if not el.is_spring or getattr(el.module, "force_jump", None) is not None:
+            continue
+        L = np.linspace(0.02, 1.5, 200_001)
+        z = np.asarray(el.zone(L))
+        for i in np.flatnonzero(np.diff(z) != 0):
+            lo, hi = L[i], L[i + 1]
+            zl = float(np.asarray(el.zone(np.array([lo])))[0])
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if float(np.asarray(el.zone(np.array([mid])))[0]) == zl:
+                    lo = mid
+                else:
+                    hi = mid
+            e = 1e-7
+            f = np.asarray(el.force(np.array([lo - 2 * e, lo, hi, hi + 2 * e]), np.zeros(4)), dtype=float)
+            if not np.all(np.isfinite(f)):
+                continue  # past a law's own limit (a zero gas column), not a zone boundary
+            k_left, k_right = (f[1] - f[0]) / (2 * e), (f[3] - f[2]) / (2 * e)
+            jump = abs(f[2] - f[1])
+            assert jump <= 1e-6 * max(1.0, abs(f[1])), (el.name, lo)
+            # a stiffness step of the law would show at its full size (k0 to the bottomed k)
+            assert abs(k_left - k_right) <= 1e-4 * el.max_stiffness(), (el.name, lo, k_left, k_right)
+            n += 1
+    assert n >= 2
+
+
+def test_deck_breakpoints():
+    """A sampled deck's jumps and kinks are breakpoints, its smooth content is not; a
+    half-sine's breakpoints are its ends (closed forms: a 1 ms ramp of 1 g is a slope change
+    of 9.81e3 m/s³ at each end; a 2 Hz sine of 3 g sampled at 1 kHz changes its slope by at
+    most a ω² Δt = 0.46 m/s³ a sample)."""
+    from sms_mj import G
+    from sms_mj.engine.deck import BREAK_TOL, DeckExcitation
+
+    t = np.arange(0.0, 1.0, 1e-3)
+    az = 3 * G * np.sin(2 * np.pi * 2.0 * t)
+    az[(t >= 0.3005) & (t < 0.6)] -= G * np.clip((t[(t >= 0.3005) & (t < 0.6)] - 0.3005) / 1e-3 + 0.5, 0, 1)
+    h = 4e-3
+    assert 3 * G * (2 * np.pi * 2.0) ** 2 * 1e-3 * h < BREAK_TOL * 4 * G  # the sine alone makes none
+    b = DeckExcitation(az=az, t=t).breakpoints(h)
+    assert b.tolist() == pytest.approx([0.0, 0.300, 0.301, 0.599, 0.600, 0.999], abs=1e-9)
+    hs = sms_mj.half_sine(peak_g=5, duration_ms=120)
+    assert hs.breakpoints(h).tolist() == pytest.approx([0.0, 0.12])
+
+
+def test_steps_end_on_the_deck_breakpoints():
+    """No step crosses a breakpoint: the step times include each one (here off the step grid),
+    and the sample after it is one step of h_L or less later."""
+    import mujoco
+
+    sdof = sms_mj.load_model("sdof", fn_hz=2.0, zeta=0.3)
+    m = sdof.compile()
+    ph = SeatPhysics(sdof, m)
+    meff = ph.effective_masses(constrained=True)
+    breaks = np.array([0.1234, 0.1239, 0.3001])
+    mujoco.mj_forward(m, ph.d)
+    t, sd, qp, small, large = adaptive.step(m, ph.d, sdof, ph, duration=0.5, h_small=1e-4, h_large=4e-3, meff=meff,
+                                            breaks=breaks)
+    for tb in breaks:
+        assert np.min(np.abs(t - tb)) < 1e-12
+    assert np.all(np.diff(t) <= 4e-3 * (1 + 1e-9)) and large > 0 and small >= 2
