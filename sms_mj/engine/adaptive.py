@@ -29,6 +29,7 @@ LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
 STOP_EVERY_S = 0.05  # s: the cadence of the stop check (on the samples within a chunk)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
 PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
+TC_SPAN = 0.25  # the closures' time constant follows the step down to this share of the run's (see step)
 GROWTH = 2  # the chunk grows by this factor per accepted chunk
 FIRST_CHUNK = 8  # steps of the first chunk after a cut  # where within ±2|V|h_L of a sample the stiffness is probed
 
@@ -174,6 +175,14 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     needs (at least h_small, where nothing is rejected); after an accepted chunk the step
     becomes what its last sample allows.
 
+    The closures' (equality constraints') time constant τ_L, as the caller set it on ``m``
+    (τ_L = max(2 h_small, h_large/2)), follows the step: h/2 on a step h, but within
+    [TC_SPAN·τ_L, τ_L].  Under a stiff spike (a gas spring's deep bottoming: 180 g
+    unfiltered in 2 ms) closures as soft as τ_L = 2 ms let the linkage give by 0.6 mm of
+    spring length against the reference path's 0.4 ms; a change of time constant while a
+    closure is violated by r changes its restoring acceleration by r(1/τ₂² − 1/τ₁²), so the
+    span is bounded (a legacy coil's 2.5 µs step gave a 416 g kick at a 400× span).
+
     breaks: optional sorted times (s from the start) that no step crosses: a chunk that would
     reach past the next one ends on it, with one short step where fewer than one step of h
     is left (:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`).
@@ -200,6 +209,7 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     if breaks is not None:
         breaks = np.asarray(breaks, dtype=float) + t0
     next_check = t0 + stop_after  # s: the next sample the stop is asked about
+    tc_large = m.eq_solref[:, 0].copy()  # τ_L of each closure, the run's (simulate sets it)
 
     def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
         return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
@@ -223,6 +233,8 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
                 else:  # one short step onto it
                     nstep, h_take = 1, float(breaks[b] - now)
         m.opt.timestep = h_take
+        if m.neq:  # the closures' time constant: h/2, within [TC_SPAN·τ_L, τ_L]
+            m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large, np.minimum(tc_large, h_take / 2.0)))
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
         L, V = lv(sens if h > h_small else sens[-1:])
@@ -269,6 +281,7 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
                 state = st[hit].copy()
                 break
     mujoco.mj_setState(m, d, state, spec)
+    m.eq_solref[:, 0] = tc_large
     if not ts:
         return np.zeros(0), np.zeros((0, m.nsensordata)), np.zeros((0, m.nq)), 0, 0
     return (np.concatenate(ts) - t0, np.concatenate(sds), np.concatenate(qps), counts["small"], counts["large"])

@@ -227,7 +227,6 @@ class Result:
     lowpass_hz: float | None = None
     stepping: str = "reference"
     dt_large: float | None = None  # s, the large step of the adaptive path (None: reference)
-    dt_small: float | None = None  # s, the small (reference) step; dt is the output grid's step
     steps: dict | None = None  # {"small": n, "large": n} steps taken
     _summary: Summary | None = None
 
@@ -306,7 +305,7 @@ def check_work(model, m, *, duration, h, record_bodies, allow_large=False):
 def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=None, integrator="RK4",
              start="static", loads=True, lowpass_hz=None, lowpass_order=4, record_bodies=True,
              initial_qpos=None, stop=None, stop_after=0.0, stepping="adaptive", allow_large=False,
-             output_dt=None, compiled_cache=None):
+             compiled_cache=None):
     """Run ``model`` on ``deck`` for ``duration`` s from its unloaded static equilibrium.
 
     duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
@@ -319,9 +318,6 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     zone, smaller ones where one is (:mod:`sms_mj.engine.adaptive`), output on the uniform
     grid of the small step; ``"reference"``: the step from the stiffest element throughout.  A given
     ``dt``, or step loads, mean the reference path.
-    output_dt: the adaptive path's output grid step, s (None: the small step h_S; at least
-    h_S): the histories are resampled onto 0, output_dt, … (a sweep reads its windows at its
-    1 kHz record rate).  The reference path's output is its own step.
     compiled_cache: optional dict the caller keeps over several runs of one unchanged
     ``model`` (a sweep's windows): the model is compiled once into it and each run gets a
     copy with its own deck written in (:func:`compiled_for`).
@@ -336,8 +332,6 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         duration = model.run_duration(deck)
     if not (np.isfinite(duration) and duration > 0):
         raise InputError(f"duration {duration!r} s is out of range: accepted duration > 0 s")
-    if output_dt is not None and not (np.isfinite(output_dt) and output_dt > 0):
-        raise InputError(f"output_dt {output_dt!r} s is out of range: accepted output_dt > 0 s")
     if stepping not in STEPPING:
         raise InputError(f"stepping {stepping!r}: accepted {', '.join(STEPPING)}")
     integ = integrator.upper()
@@ -372,15 +366,11 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     if stepping == "adaptive" and dt is None and integ == "RK4" and not np.any(d.xfrc_applied):
         meff = ph.effective_masses(constrained=True)
         h_large = _timestep.large_step(model, ph, meff, h_small=h, shortest=deck.shortest_feature())
-    h_out = h
     if h_large is not None:
         from sms_mj.engine import adaptive
 
-        if output_dt is not None:
-            h_out = max(h, float(output_dt))
-
-        # the closures' time constant (MuJoCo clamps it to 2·step) held at one value on every
-        # step, so that changing the step does not change the constraint dynamics (a kick)
+        # the closures' time constant (MuJoCo clamps it to 2·step) set here for the large step;
+        # the stepping lets it follow smaller steps within a bounded span (adaptive.step)
         eq_tc = max(2.0 * h, h_large / EQ_TC_LARGE) if m.neq else None
         _set_eq_tc(m, eq_tc)
         if eq_tc is not None:
@@ -401,8 +391,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             # sharp features smeared over a large step to the deck's exact ones (a bump)
             acc_raw = absolute_acceleration(deck.evaluate(t_raw), ph.sensor("seat_pos", sd_raw),
                                             ph.sensor("seat_vel", sd_raw), ph.sensor("seat_acc", sd_raw))
-            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h_out)
-            cols = cols[:int(round(duration / h_out)) + 1]  # the reference path's samples (h_out = h): 0, h, …, duration
+            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h)
+            cols = cols[:int(round(duration / h)) + 1]  # the reference path's samples: 0, h, …, duration
             sd, qp = cols[:, :m.nsensordata], cols[:, m.nsensordata:m.nsensordata + m.nq]
             seat_acc_ada = cols[:, m.nsensordata + m.nq:]
         else:
@@ -417,13 +407,13 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
     if any(bad) or not np.all(np.isfinite(sd)):
         k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
-        where = f" at t = {k * h_out:.4g} s" if k is not None else ""
+        where = f" at t = {k * h:.4g} s" if k is not None else ""
         said = f"; MuJoCo: {messages.last()}" if messages.count() > n_warned else ""
         raise InstabilityError(
             f"simulation of {model.name!r} became unstable{where} (MuJoCo warnings {bad}{said}, dt = {h:.3g} s, "
             f"stiffest element '{name}', ω_max = {w:.4g} rad/s at the start); "
             f"retry with dt {h / 4:.3g} or less, or check that no element is driven past its limits")
-    t = np.arange(n) * h_out
+    t = np.arange(n) * h
     ds = deck.evaluate(t)
     rel_pos = ph.sensor("seat_pos", sd)
     rel_vel = ph.sensor("seat_vel", sd)
@@ -441,7 +431,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         # one step, i.e. a cusp where the length rate flips sign
         k = int(np.argmin(L[:, i]))
         vk = max(abs(V[max(k - 1, 0), i]), abs(V[min(k + 1, n - 1), i]))
-        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h_out:
+        if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h:
             raise InstabilityError(
                 f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
                 "its end points passed through each other, so the result would be wrong; "
@@ -450,14 +440,14 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     if model.angle_joint is not None:
         angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset
     if lowpass_hz:
-        seat_acc = lowpass(seat_acc, fs=1.0 / h_out, cutoff_hz=lowpass_hz, order=lowpass_order)
-        rel_acc = lowpass(rel_acc, fs=1.0 / h_out, cutoff_hz=lowpass_hz, order=lowpass_order)
-    res = Result(model=model, t=t, dt=h_out, omega_max=w, stiffest=name, deck=ds,
+        seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+        rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+    res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
                  deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
                  seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
                  lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
                  qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
-                 dt_large=h_large, steps=steps, dt_small=h)
+                 dt_large=h_large, steps=steps)
     return res
 
 

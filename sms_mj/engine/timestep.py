@@ -54,10 +54,12 @@ chunk allows.  Where h_L ≤ 1.5 h_S, or with a given dt or step loads, the whol
 h_S (the reference path, ``stepping="reference"``).  RK4 at every step (implicitfast does
 not see the custom passive forces in its derivatives, so it gains nothing on the stiff
 zones).  The closures' (equality constraints') time constant, which MuJoCo clamps to
-2·step, is held at max(2 h_S, h_L/2) on every step of an adaptive run (reference-safety
-clamp off; RK4 is stable on the constraint's decay up to h/τ = 2.78), because a time
-constant that follows the step kicks the linkage at each change of step (10⁶ g on seat A
-with a legacy coil, whose jump rule puts h_S at 2.5 µs).  The absolute seat acceleration is
+2·step, is τ_L = max(2 h_S, h_L/2) on the large step of an adaptive run (reference-safety
+clamp off; RK4 is stable on the constraint's decay up to h/τ = 2.78) and follows a smaller
+step h as h/2, but only down to τ_L/4: soft closures under a stiff spike let the linkage
+give (0.6 mm of spring length in a deep gas bottoming at τ_L = 2 ms), while a time constant
+that follows the step all the way kicks the linkage at each change of step (10⁶ g on seat A
+with a legacy coil, whose jump rule puts h_S at 2.5 µs; 416 g at a 400× span).  The absolute seat acceleration is
 formed at the steps' own times and then resampled (resampling the relative one and adding
 the deck on the fine grid left a bump of up to 4 % where the sampled deck has a sharp
 feature).  On issue 13's comparison sets (README, "Adaptive against reference") these rules

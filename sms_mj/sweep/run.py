@@ -243,7 +243,7 @@ def simulate_run(spec, run) -> RunOutput:
         az = source.signal(t, idx)
         res = simulate(model, DeckExcitation(az=az, t=t - t[0]), duration=float(t[-1] - t[0]), record_bodies=False,
                        stop=settled_now, stop_after=max(0.0, min(w1, duration) - w0),
-                       stepping=spec.get("stepping", "adaptive"), output_dt=1.0 / fs, compiled_cache=compiled)
+                       stepping=spec.get("stepping", "adaptive"), compiled_cache=compiled)
         L = res.lengths[:, res.element_names.index(spring)]
         v_end, L_end = res.seat_rel_vel[-1], float(L[-1])
         at_rest = settled(v_end, L_end, static_len)
@@ -291,7 +291,7 @@ def simulate_run(spec, run) -> RunOutput:
         max_seat_peak_g=max((r.seat_peak_g for r in rows), default=0.0),
         unsettled_windows=sum(not r.settled for r in rows), simulated_s=simulated, record_s=len(full_t) / fs,
         impacts_above_iso2631_5_validity=n_out,
-        dt_s=float(res.dt_small) if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
+        dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
         wall_s=time.perf_counter() - t_run)
     return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az, windows=done)
 

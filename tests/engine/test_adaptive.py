@@ -278,3 +278,37 @@ def test_steps_end_on_the_deck_breakpoints():
     for tb in breaks:
         assert np.min(np.abs(t - tb)) < 1e-12
     assert np.all(np.diff(t) <= 4e-3 * (1 + 1e-9)) and large > 0 and small >= 2
+
+
+def test_closures_follow_the_step_under_a_bottoming_spike():
+    """A deep gas bottoming in a sea (seat A gas 25 %, 90 kg, H1/3 1.5 m, 35 kn, seed 1, run
+    1, impact 19: 180 g unfiltered within 2 ms, 0.8 mm of stroke left): with the closures'
+    time constant held at the large step's 2 ms the linkage gives and the rebound's spring
+    length came out 0.58 mm short of the reference path (itself converged: 0.04 mm from
+    dt = 2.5e-5 s); following the step (within a 4× span) it agrees to 0.1 mm."""
+    import tomllib
+
+    from sms_mj import sweep
+    from sms_mj.engine.deck import DeckExcitation
+    from sms_mj.sweep import run as sweep_run
+    from sms_mj.sweep.sources import deck_source
+    from sms_mj.sweep.spec import build_model
+
+    d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
+    d.update(duration_s=300.0, params={"setting_pct": [25.0, 37.5, 50.0], "occupant_kg": 90.0},
+             sea={**d["sea"], "hs_m": 1.5, "speed_kn": 35.0})
+    spec = sweep.parse(d, "test")
+    run = spec["runs"][1]
+    src = deck_source(spec, run)
+    model, spring = build_model(spec["model"], run["params"])
+    w0, w1, idx = next(w for w in sweep_run._windows(src.times, src.durations, src.free_fall, src.duration_s)
+                       if 19 in w[2])
+    t = np.arange(int(np.floor(w0 * 1000 + 1e-9)), int(np.ceil(w1 * 1000))) / 1000
+    deck = DeckExcitation(az=src.signal(t, idx), t=t - t[0])
+    out = [simulate(model, deck, duration=float(t[-1] - t[0]), record_bodies=False, stepping=s)
+           for s in ("reference", "adaptive")]
+    i = out[0].element_names.index(spring)
+    L = [r.lengths[:, i] for r in out]
+    assert L[0].min() - model.elements[i].params["L_pr"] < 1.5e-3  # deep: under 1.5 mm of stroke left
+    assert abs(L[1].max() - L[0].max()) < 1e-4
+    assert out[1].summary.peak_seat_accel_g == pytest.approx(out[0].summary.peak_seat_accel_g, rel=2e-3)
