@@ -210,7 +210,6 @@ class Result:
     omega_max: float
     stiffest: str
     deck: dict
-    deck_velocity: np.ndarray
     seat_rel_pos: np.ndarray
     seat_rel_vel: np.ndarray
     seat_rel_acc: np.ndarray
@@ -218,7 +217,6 @@ class Result:
     element_names: list
     lengths: np.ndarray
     rates: np.ndarray
-    forces: np.ndarray
     zones: np.ndarray
     events: list
     angle: np.ndarray | None
@@ -229,6 +227,26 @@ class Result:
     dt_large: float | None = None  # s, the large step of the adaptive path (None: reference)
     steps: dict | None = None  # {"small": n, "large": n} steps taken
     _summary: Summary | None = None
+    _deck_input: DeckExcitation | None = None  # the run's deck, for deck_velocity
+    _forces: np.ndarray | None = None
+    _deck_velocity: np.ndarray | None = None
+
+    @property
+    def forces(self) -> np.ndarray:
+        """Element forces, N (positive pushes the ends apart), shape (n, n_elements): each
+        element's law at the run's lengths and rates, computed on first use."""
+        if self._forces is None:
+            self._forces = np.stack([np.asarray(e.force(self.lengths[:, i], self.rates[:, i]))
+                                     for i, e in enumerate(self.model.elements)], axis=1)
+        return self._forces
+
+    @property
+    def deck_velocity(self) -> np.ndarray:
+        """Absolute deck-origin velocity (vx, vz), m/s, shape (n, 2)
+        (:meth:`~sms_mj.engine.deck.DeckExcitation.deck_velocity`), computed on first use."""
+        if self._deck_velocity is None:
+            self._deck_velocity = (self._deck_input or DeckExcitation()).deck_velocity(self.t)
+        return self._deck_velocity
 
     @property
     def summary(self) -> Summary:
@@ -260,19 +278,23 @@ def _events(model, t, zones):
 def compiled_for(model, deck, integrator, cache=None):
     """A compiled ``MjModel`` of ``model`` driven by ``deck`` (integrator ``integrator``, step
     1 ms until set).  With a ``cache`` dict: the model is compiled once per integrator, with
-    room for the deck block (doubled when a longer deck comes), and each call returns a copy
-    of that template with ``deck``'s block written into its ``sms_mj`` numeric field (the
-    callback reads the block's own sample count, so the slots past it are unused)."""
+    room for the deck block (doubled when a longer deck comes), and each call returns that
+    same ``MjModel`` with what a run changes (step, closures' time constants, flags) reset
+    and ``deck``'s block written into its ``sms_mj`` numeric field (the callback reads the
+    block's own sample count, so the slots past it are unused).  One run at a time: the
+    cache is not for threads."""
     if cache is None:
         return model.compile(deck=deck, dt=1e-3, integrator=integrator)
-    import copy
-
     block = model.deck_block(deck)
-    tpl = cache.get(integrator)
-    if tpl is None or tpl.numeric("sms_mj").size[0] < block.size:
-        size = max(block.size, 2 * int(tpl.numeric("sms_mj").size[0]) if tpl is not None else 0)
-        tpl = cache[integrator] = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
-    m = copy.copy(tpl)
+    entry = cache.get(integrator)
+    if entry is None or entry[0].numeric("sms_mj").size[0] < block.size:
+        size = max(block.size, 2 * int(entry[0].numeric("sms_mj").size[0]) if entry is not None else 0)
+        m = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
+        entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep))
+    m, solref, flags, dt = entry
+    m.eq_solref[:] = solref
+    m.opt.disableflags = flags
+    m.opt.timestep = dt
     num = m.numeric("sms_mj")
     adr, size = int(m.numeric_adr[num.id]), int(num.size[0])
     m.numeric_data[adr:adr + size] = 0.0
@@ -424,7 +446,6 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
     L = np.stack([ph.sensor(f"{e.name}_length", sd)[:, 0] for e in model.elements], axis=1)
     V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
-    F = np.stack([np.asarray(e.force(L[:, i], V[:, i])) for i, e in enumerate(model.elements)], axis=1)
     Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
     for i, e in enumerate(model.elements):
         # the end points passed through each other: the length reached (nearly) zero within
@@ -443,11 +464,11 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
         rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
     res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
-                 deck_velocity=deck.deck_velocity(t), seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
+                 seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
                  seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
-                 lengths=L, rates=V, forces=F, zones=Z, events=_events(model, t, Z), angle=angle,
+                 lengths=L, rates=V, zones=Z, events=_events(model, t, Z), angle=angle,
                  qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
-                 dt_large=h_large, steps=steps)
+                 dt_large=h_large, steps=steps, _deck_input=deck)
     return res
 
 

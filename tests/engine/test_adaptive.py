@@ -312,3 +312,22 @@ def test_closures_follow_the_step_under_a_bottoming_spike():
     assert L[0].min() - model.elements[i].params["L_pr"] < 1.5e-3  # deep: under 1.5 mm of stroke left
     assert abs(L[1].max() - L[0].max()) < 1e-4
     assert out[1].summary.peak_seat_accel_g == pytest.approx(out[0].summary.peak_seat_accel_g, rel=2e-3)
+
+
+def test_a_model_compiled_once_gives_the_same_runs():
+    """simulate(compiled_cache=) reuses one compiled model: a long deck, then a shorter one
+    (stale samples past its block), then the reference path after an adaptive run (the
+    closures' time constants reset) give exactly the runs of freshly compiled models."""
+    from sms_mj import G
+    from sms_mj.engine.deck import DeckExcitation
+
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    t = np.arange(0.0, 1.2, 1e-3)
+    long = DeckExcitation(az=3 * G * np.sin(np.pi * np.clip(t - 0.2, 0, 0.15) / 0.15), t=t)
+    short = DeckExcitation(az=np.where(t[:600] < 0.1, -G, 0.0), t=t[:600])
+    cache = {}
+    for deck, stepping in ((long, "adaptive"), (short, "adaptive"), (short, "reference")):
+        a = simulate(model, deck, duration=0.8, record_bodies=False, stepping=stepping, compiled_cache=cache)
+        b = simulate(model, deck, duration=0.8, record_bodies=False, stepping=stepping)
+        assert np.array_equal(a.seat_acc, b.seat_acc) and np.array_equal(a.lengths, b.lengths)
+    assert len(cache) == 1
