@@ -331,3 +331,31 @@ def test_a_model_compiled_once_gives_the_same_runs():
         b = simulate(model, deck, duration=0.8, record_bodies=False, stepping=stepping)
         assert np.array_equal(a.seat_acc, b.seat_acc) and np.array_equal(a.lengths, b.lengths)
     assert len(cache) == 1
+
+
+def test_needed_step_is_the_bound_at_the_stiffest_probe():
+    """needed_step against the rule written out here: HOT·√(m/k), k the largest tangent
+    stiffness at L + q·2|V|h for q in −1, −½, 0, ½, 1, clipped to [h_S, h_L]; on seat A's gas
+    spring approaching bottoming, where the stiffest probe is the one a full reach ahead."""
+    from sms_mj.engine import timestep
+
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    gas = next(i for i, e in enumerate(model.elements) if e.name == "gas")
+    el = model.elements[gas]
+    meff = np.full(len(model.elements), np.inf)
+    meff[gas] = 600.0
+    h, h_s, h_l = 4e-3, 1e-5, 4e-3
+    Ls = el.params["L_pr"] + np.array([0.03, 0.02, 0.012, 0.009])  # stroke left, m
+    V = np.full(Ls.size, -1.0)
+    L = np.tile(el.params["L_pr"] + 0.05, (Ls.size, len(model.elements)))
+    L[:, gas] = Ls
+    R = np.zeros_like(L)
+    R[:, gas] = V
+    got = adaptive.needed_step(model, L, R, meff, h, h_small=h_s, h_large=h_l)
+    reach = 2 * np.abs(V) * h
+    k = np.max([adaptive.tangent_stiffness(el, Ls + q * reach, V) for q in (-1.0, -0.5, 0.0, 0.5, 1.0)], axis=0)
+    want = np.clip(timestep.HOT * np.sqrt(meff[gas] / k), h_s, h_l)
+    assert got == pytest.approx(want, rel=1e-9)
+    assert want.min() < h_l  # the rule bites here
+    k_half = np.max([adaptive.tangent_stiffness(el, Ls + q * reach, V) for q in (-0.5, 0.0, 0.5, 1.0)], axis=0)
+    assert np.any(k > 1.1 * k_half)  # the full-reach probe is the stiffest somewhere
