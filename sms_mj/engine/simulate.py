@@ -332,8 +332,10 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
 
     duration: simulated time, s (None: the model's default, :meth:`SeatModel.run_duration`).
 
-    stop: optional ``stop(physics, sensordata_row) -> bool`` checked every 10 ms of simulated
-    time once t ≥ ``stop_after`` s; the run ends (and its arrays are cut) at the first True.
+    stop: optional ``stop(physics, sensordata_row) -> bool`` checked on the run's samples once
+    t ≥ ``stop_after`` s: every 10 ms of simulated time with step loads or bodies recorded,
+    at the end of each chunk of max(10 ms, 256 steps) otherwise, and every 50 ms on the
+    adaptive path; the run ends (and its arrays are cut) at the first True.
 
     dt: step, s (None: chosen from the stiffest element, see :mod:`sms_mj.engine.timestep`).
     stepping: ``"adaptive"`` (default): the large step where no element is near a stiff
