@@ -59,12 +59,14 @@ clamp off; RK4 is stable on the constraint's decay up to h/τ = 2.78) and follow
 step h as h/2, but only down to τ_L/4: soft closures under a stiff spike let the linkage
 give (0.6 mm of spring length in a deep gas bottoming at τ_L = 2 ms), while a time constant
 that follows the step all the way kicks the linkage at each change of step (10⁶ g on seat A
-with a legacy coil, whose jump rule puts h_S at 2.5 µs; 416 g at a 400× span).  The absolute seat acceleration is
-formed at the steps' own times and then resampled (resampling the relative one and adding
+with a legacy coil, whose jump rule puts h_S at 2.5 µs; 416 g at a 400× span).  The
+absolute seat acceleration is formed at the steps' own times and then resampled (resampling the relative one and adding
 the deck on the fine grid left a bump of up to 4 % where the sampled deck has a sharp
 feature).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
-keep every impact within its bounds; HOT = 1.0 on the constrained mass missed a deep gas
-bottoming on a design pulse by 3.4 %.
+keep every impact within its bounds.  HOT = 1.0 gives the same answers on the default and
+hard sweeps and the deep 7 g / 150 ms bottoming, with fewer small steps but no measurable
+gain (small steps are a small share of a sweep's now); 0.3 is kept as the bound RK4 is
+accurate at.
 """
 from __future__ import annotations
 
