@@ -183,9 +183,12 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     closure is violated by r changes its restoring acceleration by r(1/τ₂² − 1/τ₁²), so the
     span is bounded (a legacy coil's 2.5 µs step gave a 416 g kick at a 400× span).
 
-    breaks: optional sorted times (s from the start) that no step crosses: a chunk that would
-    reach past the next one ends on it, with one short step where fewer than one step of h
-    is left (:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`).
+    breaks: optional sorted times (s, on the run's clock ``d.time``, where the callback reads
+    the deck) that no step crosses: a chunk that would reach past the next one ends on it,
+    with one short step where less than one step of h is left, and a run of breaks spaced
+    equally closer than h (a noisy record's samples) is stepped at their spacing in one
+    chunk (:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`).  The stop is first
+    asked at max(stop_after, STOP_EVERY_S) from the start.
 
     Returns (t (N,) s, sensordata (N, nsensordata), qpos (N, nq), small_steps, large_steps):
     the sensors of the state each step starts from, at that state's time; small steps are all
@@ -207,8 +210,8 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     end = t0 + (duration + h_large) * (1 + 1e-12)  # the last step then starts at or after ``duration``
     tiny = 1e-6 * h_small  # s: a breakpoint closer than this to the current time is reached
     if breaks is not None:
-        breaks = np.asarray(breaks, dtype=float) + t0
-    next_check = t0 + stop_after  # s: the next sample the stop is asked about
+        breaks = np.asarray(breaks, dtype=float)
+    next_check = t0 + max(stop_after, STOP_EVERY_S)  # s: the next sample the stop is asked about
     tc_large = m.eq_solref[:, 0].copy()  # τ_L of each closure, the run's (simulate sets it)
 
     def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
@@ -230,11 +233,16 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
                 k = int(math.floor((breaks[b] - now) / h + 1e-9))
                 if k >= 1:
                     nstep = k
-                else:  # one short step onto it
-                    nstep, h_take = 1, float(breaks[b] - now)
+                else:  # one short step onto it, or a run of equally spaced breaks at their spacing
+                    gap = float(breaks[b] - now)
+                    run = 1
+                    while (b + run < breaks.size and run < max(1, int(round(chunk / gap)))
+                           and abs(breaks[b + run] - breaks[b + run - 1] - gap) < tiny):
+                        run += 1
+                    nstep, h_take = run, gap
         m.opt.timestep = h_take
-        if m.neq:  # the closures' time constant: h/2, within [TC_SPAN·τ_L, τ_L]
-            m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large, np.minimum(tc_large, h_take / 2.0)))
+        if m.neq:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L]
+            m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large, np.minimum(tc_large, h / 2.0)))
         st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
         st, sens = st[0], sens[0]
         L, V = lv(sens if h > h_small else sens[-1:])

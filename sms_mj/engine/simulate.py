@@ -287,11 +287,13 @@ def compiled_for(model, deck, integrator, cache=None):
         return model.compile(deck=deck, dt=1e-3, integrator=integrator)
     block = model.deck_block(deck)
     entry = cache.get(integrator)
+    if entry is not None and entry[4] is not model:
+        entry = None  # another model description: never reuse its compile
     if entry is None or entry[0].numeric("sms_mj").size[0] < block.size:
         size = max(block.size, 2 * int(entry[0].numeric("sms_mj").size[0]) if entry is not None else 0)
         m = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
-        entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep))
-    m, solref, flags, dt = entry
+        entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep), model)
+    m, solref, flags, dt, _ = entry
     m.eq_solref[:] = solref
     m.opt.disableflags = flags
     m.opt.timestep = dt
@@ -343,8 +345,9 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     grid of the small step; ``"reference"``: the step from the stiffest element throughout.  A given
     ``dt``, or step loads, mean the reference path.
     compiled_cache: optional dict the caller keeps over several runs of one unchanged
-    ``model`` (a sweep's windows): the model is compiled once into it and each run gets a
-    copy with its own deck written in (:func:`compiled_for`).
+    ``model`` (a sweep's windows): the model is compiled into it once per integrator (again
+    when a longer deck comes), and each run reuses that ``MjModel`` in place, its deck written
+    in (:func:`compiled_for`); another model passed with the same dict is compiled afresh.
     allow_large: run even when the step count or the result memory exceed
     :data:`MAX_STEPS` / :data:`MAX_BYTES` (refused otherwise, before anything is allocated).
     start: "static" (unloaded static equilibrium) or "reference" (the model's qpos0).

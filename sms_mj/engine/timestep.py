@@ -25,7 +25,9 @@ the constrained effective mass m_c = 1/(J N (Nᵀ M N)⁻¹ Nᵀ Jᵀ), N the mo
 closed linkage the unconstrained mass above treats every link as free and is far smaller
 (seat A gas: 2.4–3.0 kg against 540–690 kg along the gas spring); for seat A, one degree
 of freedom once closed, √(k/m_c) is the linearised mode's frequency itself (25.5 rad/s at
-150 %, where √(k/m_eff) said 386).  Elsewhere the run takes the large step
+150 %, where √(k/m_eff) said 386).  m_c is taken at the starting (rest) state; along seat
+A's stroke it falls by up to 16 % (453 kg at bottoming), so there the bound below is
+h·ω ≤ 0.33 rather than 0.3.  Elsewhere the run takes the large step
 
     h_L = min(LARGE_MAX = 4 ms, 2.0/λ_d, 0.3/ω_j, HOT/(2 ω_rest), shortest input feature/50),
 

@@ -51,7 +51,7 @@ def test_adaptive_matches_reference(seat, setting, pulse):
     assert abs(b.min_spring_length_m - a.min_spring_length_m) <= 5e-4
     assert abs(b.max_spring_length_m - a.max_spring_length_m) <= 5e-4
     assert b.bottoming_events == a.bottoming_events
-    # small steps where (and only where) the detector calls the reference's own states hot
+    # small steps where the detector calls the reference's own states hot
     ph = SeatPhysics(model, model.compile())
     ph.d.qpos[:] = ref.qpos[0]
     meff = ph.effective_masses(constrained=True)
@@ -247,7 +247,7 @@ def test_deck_breakpoints():
     """A sampled deck's jumps and kinks are breakpoints, its smooth content is not; a
     half-sine's breakpoints are its ends (closed forms: a 1 ms ramp of 1 g is a slope change
     of 9.81e3 m/s³ at each end; a 2 Hz sine of 3 g sampled at 1 kHz changes its slope by at
-    most a ω² Δt = 0.46 m/s³ a sample)."""
+    most a ω² Δt = 4.65 m/s³ a sample)."""
     from sms_mj import G
     from sms_mj.engine.deck import BREAK_TOL, DeckExcitation
 
@@ -263,15 +263,15 @@ def test_deck_breakpoints():
 
 
 def test_steps_end_on_the_deck_breakpoints():
-    """No step crosses a breakpoint: the step times include each one (here off the step grid),
-    and the sample after it is one step of h_L or less later."""
+    """No step crosses a breakpoint: the step times include each one (here off the step grid,
+    and a run of breaks 1 ms apart, closer than h_L)."""
     import mujoco
 
     sdof = sms_mj.load_model("sdof", fn_hz=2.0, zeta=0.3)
     m = sdof.compile()
     ph = SeatPhysics(sdof, m)
     meff = ph.effective_masses(constrained=True)
-    breaks = np.array([0.1234, 0.1239, 0.3001])
+    breaks = np.concatenate([[0.1234, 0.1239, 0.3001], 0.4 + 1e-3 * np.arange(30)])  # the last: a noisy record's
     mujoco.mj_forward(m, ph.d)
     t, sd, qp, small, large = adaptive.step(m, ph.d, sdof, ph, duration=0.5, h_small=1e-4, h_large=4e-3, meff=meff,
                                             breaks=breaks)
@@ -315,9 +315,10 @@ def test_closures_follow_the_step_under_a_bottoming_spike():
 
 
 def test_a_model_compiled_once_gives_the_same_runs():
-    """simulate(compiled_cache=) reuses one compiled model: a long deck, then a shorter one
-    (stale samples past its block), then the reference path after an adaptive run (the
-    closures' time constants reset) give exactly the runs of freshly compiled models."""
+    """simulate(compiled_cache=) reuses one compiled model: a short deck, a longer one (the
+    block grows), the short one again (stale samples past its block) on the reference path
+    after an adaptive run (the closures' time constants reset), and a longer one still give
+    exactly the runs of freshly compiled models; another model is never served the first's."""
     from sms_mj import G
     from sms_mj.engine.deck import DeckExcitation
 
@@ -326,11 +327,16 @@ def test_a_model_compiled_once_gives_the_same_runs():
     long = DeckExcitation(az=3 * G * np.sin(np.pi * np.clip(t - 0.2, 0, 0.15) / 0.15), t=t)
     short = DeckExcitation(az=np.where(t[:600] < 0.1, -G, 0.0), t=t[:600])
     cache = {}
-    for deck, stepping in ((long, "adaptive"), (short, "adaptive"), (short, "reference")):
+    longer = DeckExcitation(az=np.concatenate([long.az, long.az]), t=np.arange(2 * t.size) * 1e-3)
+    for deck, stepping in ((short, "adaptive"), (long, "adaptive"), (short, "reference"), (longer, "adaptive")):
         a = simulate(model, deck, duration=0.8, record_bodies=False, stepping=stepping, compiled_cache=cache)
         b = simulate(model, deck, duration=0.8, record_bodies=False, stepping=stepping)
         assert np.array_equal(a.seat_acc, b.seat_acc) and np.array_equal(a.lengths, b.lengths)
     assert len(cache) == 1
+    other = sms_mj.load_model("seatA-gas", setting_pct=50)
+    a = simulate(other, short, duration=0.8, record_bodies=False, compiled_cache=cache)
+    b = simulate(other, short, duration=0.8, record_bodies=False)
+    assert np.array_equal(a.seat_acc, b.seat_acc)
 
 
 def test_needed_step_is_the_bound_at_the_stiffest_probe():
