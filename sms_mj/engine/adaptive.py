@@ -79,21 +79,21 @@ _NEED = {}
 
 def _need_loop(kernel, zone_kernel, nparams):
     """A compiled loop over samples: out[i] = min(out[i], the step sample i allows) for one
-    spring (the rule of :func:`needed_step`), over the law's own scalar kernels."""
+    spring (the rule of :func:`needed_step`), over the law's own scalar kernels; with a
+    ``zone_kernel`` (given for a law whose force jumps) any zone change within the reach
+    allows only h_small."""
     key = (kernel, zone_kernel, nparams)
     if key not in _NEED:
         from numba import njit
 
         ps = ", ".join(f"p{i}" for i in range(nparams))
         zone = zone_kernel is not None
-        src = (f"def loop(out, L, V, h, acc, me, h_small, jumps, probes, eps, {ps}):\n"
+        src = (f"def loop(out, L, V, h, acc, me, h_small, probes, eps, {ps}):\n"
                f"    for i in range(out.size):\n"
                f"        reach = 2.0 * abs(V[i]) * h\n"
                f"        kmax = 0.0\n"
                f"        crossed = False\n"
-               + (f"        z0 = zone(L[i], {ps})\n"
-                  f"        if not jumps and abs(z0) < 2.0:\n"
-                  f"            z0 = 0.0\n" if zone else "")
+               + (f"        z0 = zone(L[i], {ps})\n" if zone else "")
                + f"        for q in probes:\n"
                f"            x = L[i] + q * reach\n"
                f"            e = eps * max(1.0, abs(x))\n"
@@ -103,8 +103,6 @@ def _need_loop(kernel, zone_kernel, nparams):
                f"            elif k > kmax:\n"
                f"                kmax = k\n"
                + (f"            z = zone(x, {ps})\n"
-                  f"            if not jumps and abs(z) < 2.0:\n"
-                  f"                z = 0.0\n"
                   f"            if z != z0:\n"
                   f"                crossed = True\n" if zone else "")
                + f"        s = acc * math.sqrt(me / kmax) if kmax > 0.0 else math.inf\n"
@@ -119,8 +117,8 @@ def _need_loop(kernel, zone_kernel, nparams):
 
 
 class _Checked:
-    """The springs a run must check, prepared once: (index, compiled loop, parameters, m_eff,
-    has a force jump); springs without zones whose largest stiffness allows h_large
+    """The springs a run must check, prepared once: (index, compiled loop, parameters, m_eff);
+    springs without zones whose largest stiffness allows h_large
     everywhere, and dampers, are left out (a law with zones can stiffen past its
     ``max_stiffness``: a gas spring beyond 10 % of its stroke)."""
 
@@ -138,7 +136,7 @@ class _Checked:
                 continue
             zk = zoned if jumps else None  # zone crossings force h_small only where the force jumps
             p = el.param_tuple()
-            self.items.append((i, _need_loop(el.module.force_kernel, zk, len(p)), p, float(meff[i]), jumps))
+            self.items.append((i, _need_loop(el.module.force_kernel, zk, len(p)), p, float(meff[i])))
 
 
 def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
@@ -156,9 +154,9 @@ def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
     out = np.full(n, float(h_large))
     checked = checked or _Checked(model, meff, h_large)
     probes = np.asarray(PROBES)
-    for i, loop, p, me, jumps in checked.items:
+    for i, loop, p, me in checked.items:
         loop(out, np.ascontiguousarray(L[:, i]), np.ascontiguousarray(V[:, i]), float(h), _timestep.HOT, me,
-             float(h_small), jumps, probes, 1e-7, *p)
+             float(h_small), probes, 1e-7, *p)
     return np.clip(out, h_small, h_large)
 
 
