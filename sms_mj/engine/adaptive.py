@@ -29,8 +29,9 @@ LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
 STOP_EVERY_S = 0.05  # s: the cadence of the stop check (on the samples within a chunk)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
 PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
-TC_SPAN = 0.25  # the closures' time constant follows the step down to this share of the run's (see step)
+TC_SPAN = 0.125  # the closures' time constant follows the step down to this share of the run's (see step)
 GROWTH = 2  # the chunk grows by this factor per accepted chunk
+REST_DRIFT = 1e-9  # m or rad: the largest drift of a state taken as at rest (step's rest_until)
 FIRST_CHUNK = 8  # steps of the first chunk after a cut  # where within ±2|V|h_L of a sample the stiffness is probed
 
 
@@ -166,7 +167,8 @@ def hot(model, L, V, meff, h_large, *, h_small=0.0):
     return needed_step(model, L, V, meff, h_large, h_small=h_small, h_large=h_large) < h_large * (1 - 1e-9)
 
 
-def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0, breaks=None):
+def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0, breaks=None,
+         rest_until=0.0):
     """Step ``m``/``d`` for ``duration`` s (on until a step starts at or after it) by the rule
     above, the step following the state: each chunk is taken at the current step h; the first sample whose :func:`needed_step` is
     below h cuts it one sample before, and the run goes on from there at the step that sample
@@ -176,10 +178,11 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     The closures' (equality constraints') time constant τ_L, as the caller set it on ``m``
     (τ_L = max(2 h_small, h_large/2)), follows the step: h/2 on a step h, but within
     [TC_SPAN·τ_L, τ_L].  Under a stiff spike (a gas spring's deep bottoming: 180 g
-    unfiltered in 2 ms) closures as soft as τ_L = 2 ms let the linkage give by 0.6 mm of
-    spring length against the reference path's 0.4 ms; a change of time constant while a
-    closure is violated by r changes its restoring acceleration by r(1/τ₂² − 1/τ₁²), so the
-    span is bounded (a legacy coil's 2.5 µs step gave a 416 g kick at a 400× span).
+    unfiltered in 2 ms) closures as soft as 2 ms let the linkage give by 0.6 mm of spring
+    length against the reference path's 0.4 ms (1 ms: 0.16 mm); a change of time constant
+    while a closure is violated by r changes its restoring acceleration by r(1/τ₂² − 1/τ₁²),
+    so the span is bounded (a legacy coil's 2.5 µs step gave a 416 g kick at a 400× span; the
+    8× span keeps the legacy coil within bounds).
 
     breaks: optional sorted times (s, on the run's clock ``d.time``, where the callback reads
     the deck) that no step crosses: a chunk that would reach past the next one ends on it,
@@ -188,11 +191,17 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     chunk (:meth:`~sms_mj.engine.deck.DeckExcitation.breakpoints`).  The stop is first
     asked at max(stop_after, STOP_EVERY_S) from the start.
 
+    rest_until: the caller's statement that the run starts from its static equilibrium at
+    rest and that the deck input is zero until this time (s from the start,
+    :meth:`~sms_mj.engine.deck.DeckExcitation.rest_until`): the state does not move there, so
+    the large steps wholly inside it are not taken; their samples are the starting state
+    (on the reference path seat A's rest state moves by about 1e-10 m in 0.3 s).  Only where
+    the starting state has no speed and its acceleration would move it by less than
+    REST_DRIFT over that time, and not where the stop would be asked before it.
+
     Returns (t (N,) s, sensordata (N, nsensordata), qpos (N, nq), small_steps, large_steps):
     the sensors of the state each step starts from, at that state's time; small steps are all
     those below h_large."""
-    from mujoco import rollout
-
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     size = mujoco.mj_stateSize(m, spec)
     state = np.empty(size)
@@ -214,6 +223,19 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
 
     def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
         return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
+
+    k_rest = int(math.floor(min(rest_until, duration) / h_large + 1e-9))
+    if k_rest >= 1 and (stop is None or next_check >= t0 + rest_until):
+        mujoco.mj_forward(m, d)  # the sensors of the starting state, as the first step would give them
+        # at rest indeed: no speed, and the acceleration left would move it less than REST_DRIFT
+        still = not np.any(d.qvel) and 0.5 * float(np.max(np.abs(d.qacc), initial=0.0)) * (k_rest * h_large) ** 2 <= REST_DRIFT
+        k_rest = k_rest if still else 0
+    if k_rest >= 1:
+        ts.append(t0 + h_large * np.arange(k_rest))
+        sds.append(np.tile(d.sensordata, (k_rest, 1)))
+        qps.append(np.tile(d.qpos, (k_rest, 1)))
+        counts["large"] += k_rest
+        state[0] = t0 + k_rest * h_large
 
     while True:
         left = end - float(state[0])
@@ -241,8 +263,7 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         m.opt.timestep = h_take
         if m.neq:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L]
             m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large, np.minimum(tc_large, h / 2.0)))
-        st, sens = rollout.rollout(m, d, state[None, :], nstep=nstep)
-        st, sens = st[0], sens[0]
+        st, sens = _roll(m, d, state, nstep)
         L, V = lv(sens if h > h_small else sens[-1:])
         need = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked)
                 if h > h_small else None)
@@ -293,18 +314,164 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     return (np.concatenate(ts) - t0, np.concatenate(sds), np.concatenate(qps), counts["small"], counts["large"])
 
 
-def resample(t, columns, h):
+_ROLL = {}
+
+
+def _roll(m, d, state, nstep):
+    """``nstep`` steps of ``m``/``d`` from ``state`` on this thread with ``mujoco.rollout``
+    (one pool-less ``Rollout`` per process, outputs preallocated, shape checks skipped: the
+    shapes are this function's own).  Returns (states (nstep, nstate), sensordata (nstep,
+    nsensordata)), fresh arrays."""
+    from mujoco import rollout
+
+    r = _ROLL.get("r")
+    if r is None:
+        r = _ROLL["r"] = rollout.Rollout(nthread=0)
+    st = np.empty((1, nstep, state.size))
+    sens = np.empty((1, nstep, m.nsensordata))
+    r.rollout([m], [d], np.ascontiguousarray(state[None, :]), None, control_spec=mujoco.mjtState.mjSTATE_CTRL.value,
+              skip_checks=True, nstep=nstep, state=st, sensordata=sens)
+    return st[0], sens[0]
+
+
+def resample(t, columns, h, *, breaks=None):
     """``columns`` (N, k) at increasing times ``t`` (N,) on the uniform grid 0, h, 2h, … up to
     t[-1]: returns (grid (n,), (n, k)), a not-a-knot cubic spline through the samples (its
     error on a mode of frequency ω sampled at step h is about (hω)⁴/384 of its amplitude;
-    linear interpolation would lose up to (hω)²/8 at a peak)."""
+    linear interpolation would lose up to (hω)²/8 at a peak).
+
+    breaks: optional times (s) where the signals may have a kink (the deck input's
+    breakpoints, which :func:`step` lands a sample on): the spline is then taken piecewise,
+    one per stretch between the breaks that are sample times, so that no piece smooths
+    over a kink (one spline through a kink rings on both sides of it: 0.02 g of seat
+    acceleration 10 ms before a sea state's free fall, where the seat is at rest).  A piece
+    of 2 or 3 samples is a line or a parabola.  The pieces are scipy's ``CubicSpline``,
+    evaluated on the grid by :func:`_eval_uniform`."""
     n = int(math.floor(t[-1] / h * (1 + 1e-12))) + 1
     grid = np.arange(n) * h
-    if t.size >= 4:
-        from scipy.interpolate import CubicSpline
-
-        return grid, CubicSpline(t, columns, axis=0)(grid)
     out = np.empty((n, columns.shape[1]))
-    for j in range(columns.shape[1]):
-        out[:, j] = np.interp(grid, t, columns[:, j])
+    if t.size < 2:
+        out[:] = columns[:1]
+        return grid, out
+    cuts = [0]
+    if breaks is not None and len(breaks):
+        b = np.asarray(breaks, dtype=float)
+        k = np.clip(np.searchsorted(t, b), 0, t.size - 1)
+        near = np.abs(t[k] - b) <= 1e-9 * max(1.0, float(t[-1]))
+        cuts += sorted({int(i) for i in k[near] if 0 < i < t.size - 1})
+    cuts.append(t.size - 1)
+    t = np.ascontiguousarray(t, dtype=float)
+    y = np.ascontiguousarray(columns, dtype=float)
+    c = np.empty((4, t.size - 1, y.shape[1]))
+    _pieces(t, y, np.asarray(cuts, dtype=np.int64), c)
+    _eval_uniform(c, t, float(h), out)
     return grid, out
+
+
+def _pieces(t, y, cuts, c):
+    """Fill ``c`` (4, N−1, k) with the ``PPoly`` coefficients of the not-a-knot cubic spline
+    through (t, y) on each stretch t[cuts[i]] … t[cuts[i+1]] (scipy ``CubicSpline``'s
+    equations for the slopes, a tridiagonal system solved by elimination; 2 samples: the
+    line, 3: the parabola)."""
+    if "f" not in _PIECES:
+        from numba import njit
+
+        @njit(cache=True)
+        def f(t, y, cuts, c):
+            k = y.shape[1]
+            for p in range(cuts.size - 1):
+                a, z = cuts[p], cuts[p + 1]
+                n = z - a + 1
+                s = np.empty((n, k))  # the slopes at the samples
+                if n == 2:
+                    for j in range(k):
+                        d = (y[z, j] - y[a, j]) / (t[z] - t[a])
+                        s[0, j] = d
+                        s[1, j] = d
+                elif n == 3:
+                    h0, h1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
+                    for j in range(k):
+                        d0 = (y[a + 1, j] - y[a, j]) / h0
+                        d1 = (y[a + 2, j] - y[a + 1, j]) / h1
+                        q = (d1 - d0) / (h0 + h1)  # the parabola's half second derivative
+                        s[0, j] = d0 - q * h0
+                        s[1, j] = d0 + q * h0
+                        s[2, j] = d1 + q * h1
+                else:
+                    lo = np.empty(n)
+                    di = np.empty(n)
+                    up = np.empty(n)
+                    rhs = np.empty((n, k))
+                    dx0, dx1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
+                    w = t[a + 2] - t[a]
+                    lo[0], di[0], up[0] = 0.0, dx1, w
+                    for j in range(k):
+                        d0 = (y[a + 1, j] - y[a, j]) / dx0
+                        d1 = (y[a + 2, j] - y[a + 1, j]) / dx1
+                        rhs[0, j] = ((dx0 + 2.0 * w) * dx1 * d0 + dx0 * dx0 * d1) / w
+                    for i in range(1, n - 1):
+                        hl, hr = t[a + i] - t[a + i - 1], t[a + i + 1] - t[a + i]
+                        lo[i], di[i], up[i] = hr, 2.0 * (hl + hr), hl
+                        for j in range(k):
+                            dl = (y[a + i, j] - y[a + i - 1, j]) / hl
+                            dr = (y[a + i + 1, j] - y[a + i, j]) / hr
+                            rhs[i, j] = 3.0 * (hr * dl + hl * dr)
+                    dxm, dxl = t[z - 1] - t[z - 2], t[z] - t[z - 1]
+                    w = t[z] - t[z - 2]
+                    lo[n - 1], di[n - 1], up[n - 1] = w, dxm, 0.0
+                    for j in range(k):
+                        dm = (y[z - 1, j] - y[z - 2, j]) / dxm
+                        dl = (y[z, j] - y[z - 1, j]) / dxl
+                        rhs[n - 1, j] = (dxl * dxl * dm + (2.0 * w + dxl) * dxm * dl) / w
+                    for i in range(1, n):  # forward elimination
+                        m = lo[i] / di[i - 1]
+                        di[i] -= m * up[i - 1]
+                        for j in range(k):
+                            rhs[i, j] -= m * rhs[i - 1, j]
+                    for j in range(k):
+                        s[n - 1, j] = rhs[n - 1, j] / di[n - 1]
+                    for i in range(n - 2, -1, -1):
+                        for j in range(k):
+                            s[i, j] = (rhs[i, j] - up[i] * s[i + 1, j]) / di[i]
+                for i in range(n - 1):  # the Hermite pieces, as scipy's CubicHermiteSpline
+                    hi = t[a + i + 1] - t[a + i]
+                    for j in range(k):
+                        d = (y[a + i + 1, j] - y[a + i, j]) / hi
+                        t1 = (s[i, j] + s[i + 1, j] - 2.0 * d) / hi
+                        c[0, a + i, j] = t1 / hi
+                        c[1, a + i, j] = (d - s[i, j]) / hi - t1
+                        c[2, a + i, j] = s[i, j]
+                        c[3, a + i, j] = y[a + i, j]
+
+        _PIECES["f"] = f
+    _PIECES["f"](t, y, cuts, c)
+
+
+_PIECES = {}
+
+
+def _eval_uniform(c, x, h, out):
+    """out[i] = the piecewise cubic (coefficients ``c`` (4, N−1, k), breakpoints ``x`` (N,),
+    scipy's ``PPoly`` layout: on [x_j, x_{j+1}] the value is Σ_m c[m, j]·(g − x_j)^(3−m))
+    at g = i·h, i = 0 … len(out)−1; points past x[-1] use the last piece, as ``PPoly`` does."""
+    _EVAL.setdefault("f", None)
+    if _EVAL["f"] is None:
+        from numba import njit
+
+        @njit(cache=True)
+        def f(c, x, h, out):
+            j = 0
+            last = x.size - 2
+            for i in range(out.shape[0]):
+                g = i * h
+                while j < last and g >= x[j + 1]:
+                    j += 1
+                dx = g - x[j]
+                for col in range(out.shape[1]):
+                    out[i, col] = ((c[0, j, col] * dx + c[1, j, col]) * dx + c[2, j, col]) * dx + c[3, j, col]
+
+        _EVAL["f"] = f
+    _EVAL["f"](c, x, h, out)
+
+
+_EVAL = {}

@@ -194,6 +194,23 @@ class DeckExcitation:
                     out += list(t[1:-1][kink * h > BREAK_TOL * peak])
         return np.unique(np.asarray(out, dtype=float))
 
+    def rest_until(self):
+        """The time (s, ≥ 0; inf for no input) up to which every channel is exactly zero: a
+        half-sine's start; for a sampled channel the sample before its first nonzero one
+        (its linear interpolant is zero up to there), or its first sample where that is
+        nonzero (zero before the record)."""
+        out = math.inf
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                if v.peak != 0:
+                    out = min(out, v.start)
+            elif v is not None:
+                nz = np.flatnonzero(v != 0)
+                if nz.size:
+                    out = min(out, float(self.t[nz[0] - 1] if nz[0] > 0 else self.t[0]))
+        return max(out, 0.0)
+
     def shortest_feature(self):
         """Shortest time scale of the input (pulse duration or sample spacing), s."""
         scales = []

@@ -407,10 +407,13 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         mujoco.mj_resetData(m, d)
         if q0 is not None:
             d.qpos[:] = q0
+        breaks = deck.breakpoints(h_large)
+        # from the static equilibrium at rest, nothing moves until the deck does
+        rest = deck.rest_until() if initial_qpos is None and start == "static" else 0.0
         t_raw, sd_raw, qp_raw, n_small, n_large = adaptive.step(m, d, model, ph, duration=duration, h_small=h,
                                                                 h_large=h_large, meff=meff, stop=stop,
-                                                                stop_after=stop_after,
-                                                                breaks=deck.breakpoints(h_large))
+                                                                stop_after=stop_after, breaks=breaks,
+                                                                rest_until=rest)
         m.opt.timestep = h
         if t_raw.size and np.all(np.isfinite(sd_raw)):
             # the absolute seat acceleration is formed at the steps' own times (the deck there,
@@ -418,7 +421,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             # sharp features smeared over a large step to the deck's exact ones (a bump)
             acc_raw = absolute_acceleration(deck.evaluate(t_raw), ph.sensor("seat_pos", sd_raw),
                                             ph.sensor("seat_vel", sd_raw), ph.sensor("seat_acc", sd_raw))
-            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h)
+            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h, breaks=breaks)
             cols = cols[:int(round(duration / h)) + 1]  # the reference path's samples: 0, h, …, duration
             sd, qp = cols[:, :m.nsensordata], cols[:, m.nsensordata:m.nsensordata + m.nq]
             seat_acc_ada = cols[:, m.nsensordata + m.nq:]

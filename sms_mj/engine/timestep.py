@@ -29,7 +29,7 @@ of freedom once closed, √(k/m_c) is the linearised mode's frequency itself (25
 A's stroke it falls by up to 16 % (453 kg at bottoming), so there the bound below is
 h·ω ≤ 0.33 rather than 0.3.  Elsewhere the run takes the large step
 
-    h_L = min(LARGE_MAX = 4 ms, 2.0/λ_d, 0.3/ω_j, HOT/(2 ω_rest), shortest input feature/50),
+    h_L = min(LARGE_MAX = 8 ms, 2.0/λ_d, 0.3/ω_j, HOT/(2 ω_rest), shortest input feature/50),
 
 λ_d the largest damper rate c/m_c (RK4 is stable on a decaying mode up to h·λ = 2.78), ω_j
 the joints' own springs, ω_rest = max √(k(L_0)/m_c) of the springs at the starting (rest)
@@ -58,13 +58,19 @@ not see the custom passive forces in its derivatives, so it gains nothing on the
 zones).  The closures' (equality constraints') time constant, which MuJoCo clamps to
 2·step, is τ_L = max(2 h_S, h_L/2) on the large step of an adaptive run (reference-safety
 clamp off; RK4 is stable on the constraint's decay up to h/τ = 2.78) and follows a smaller
-step h as h/2, but only down to τ_L/4: soft closures under a stiff spike let the linkage
-give (0.6 mm of spring length in a deep gas bottoming at τ_L = 2 ms), while a time constant
-that follows the step all the way kicks the linkage at each change of step (10⁶ g on seat A
-with a legacy coil, whose jump rule puts h_S at 2.5 µs; 416 g at a 400× span).  The
-absolute seat acceleration is formed at the steps' own times and then resampled (resampling the relative one and adding
-the deck on the fine grid left a bump of up to 4 % where the sampled deck has a sharp
-feature).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
+step h as h/2, but only down to τ_L/8 (``adaptive.TC_SPAN``): soft closures under a stiff
+spike let the linkage give (0.6 mm of spring length in a deep gas bottoming at 2 ms, 0.16 mm
+at 1 ms, under 0.1 mm at 0.5 ms, the floor at h_L = 8 ms), while a time constant that
+follows the step all the way kicks the linkage at each change of step (10⁶ g on seat A with
+a legacy coil, whose jump rule puts h_S at 2.5 µs; 416 g at a 400× span).  The absolute
+seat acceleration is formed at the steps' own times and then resampled (resampling the
+relative one and adding the deck on the fine grid left a bump of up to 4 % where the
+sampled deck has a sharp feature), with one spline per stretch between the deck's
+breakpoints (one spline through a free fall's onset rang on both sides of it).  From the
+static equilibrium the run does not step until the deck moves (the rest state stays).
+LARGE_MAX: 8 ms keeps every comparison set within bounds with the margins of the README's
+table; 16 ms is slower on the default sweep (the detector's reach, 2|V|h, finds more hot
+samples near the zones, and the rest bound keeps 150 % at 5.8 ms anyway).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
 keep every impact within its bounds.  HOT = 1.0 gives the same answers on the default and
 hard sweeps and the deep 7 g / 150 ms bottoming, with fewer small steps but no measurable
 gain (small steps are a small share of a sweep's now); 0.3 is kept as the bound RK4 is
@@ -80,7 +86,7 @@ from sms_mj.errors import InputError
 
 ACCURATE = 0.3
 STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
-LARGE_MAX = 4e-3  # s: the largest step of the adaptive path
+LARGE_MAX = 8e-3  # s: the largest step of the adaptive path
 DAMP_ACCURATE = 2.0  # h·λ bound of a damper's rate c/m_eff on the large step (RK4 is stable to 2.78 on a decaying mode; measured, see README)
 FEATURE_STEPS = 50  # large steps per shortest input feature
 REST_MARGIN = 2.0  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot

@@ -147,6 +147,69 @@ def test_resample_recovers_a_peak_between_large_steps():
     assert out[inner, 0].max() == pytest.approx(1.0, abs=1e-4)
 
 
+def test_resample_is_the_not_a_knot_spline_and_keeps_kinks():
+    """Without breaks the pieces are scipy's not-a-knot ``CubicSpline`` (an independent
+    implementation; uneven steps, with 1e-7 s steps onto breakpoints among 8 ms ones, and
+    2, 3, 4 samples); with a break at a sample a kink is kept: |t − 0.5| is piecewise
+    linear, so the two pieces give it exactly, where one spline rings on both sides."""
+    from scipy.interpolate import CubicSpline
+
+    rng = np.random.default_rng(3)
+    for n in (2, 3, 4, 5, 60, 700):
+        dt = rng.uniform(1e-4, 8e-3, n - 1)
+        if n > 10:
+            dt[rng.integers(0, n - 1, 6)] = 1e-7
+        t = np.concatenate([[0.0], np.cumsum(dt)])
+        y = rng.normal(size=(n, 4))
+        grid, out = adaptive.resample(t, y, t[-1] / 97 if n < 10 else 2e-4)
+        ref = CubicSpline(t, y, axis=0)(grid)
+        assert np.max(np.abs(out - ref)) < 1e-12 * np.max(np.abs(ref))
+    t = np.linspace(0.0, 1.0, 41)
+    y = np.abs(t - 0.5)[:, None]
+    grid, out = adaptive.resample(t, y, 0.01, breaks=[0.5, 2.0])  # a break past the samples is ignored
+    assert np.max(np.abs(out[:, 0] - np.abs(grid - 0.5))) < 1e-14
+    _, one = adaptive.resample(t, y, 0.01)
+    assert np.max(np.abs(one[:, 0] - np.abs(grid - 0.5))) > 1e-3
+
+
+def test_rest_before_the_deck_moves_is_not_stepped(monkeypatch):
+    """From the static equilibrium the seat does not move until the deck does (here a free
+    fall at 0.3 s): those large steps are not taken and their samples are the rest state;
+    the run is the one that steps through the rest to within its drift (about 1e-10 m), and
+    the seat is exactly at rest before the free fall (one spline through the jump rang at
+    0.02 g there)."""
+    from sms_mj import G
+    from sms_mj.engine.deck import DeckExcitation
+
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    t = np.arange(0.0, 1.0, 1e-3)
+    deck = DeckExcitation(az=np.where(t > 0.3, -G, 0.0), t=t)
+    assert deck.rest_until() == pytest.approx(0.3)
+    skip = simulate(model, deck, duration=0.6, record_bodies=False)
+    monkeypatch.setattr(DeckExcitation, "rest_until", lambda self: 0.0)
+    full = simulate(model, deck, duration=0.6, record_bodies=False)
+    assert skip.steps == full.steps and skip.stepping == "adaptive"
+    before = skip.t < 0.299
+    assert np.all(skip.qpos[before] == skip.qpos[0]) and np.all(skip.seat_acc[before] == skip.seat_acc[0])
+    assert np.max(np.abs(skip.qpos - full.qpos)) < 1e-9
+    assert np.max(np.abs(skip.seat_acc - full.seat_acc)) < 1e-6 * G
+
+
+def test_deck_rest_until():
+    """The time up to which the input is exactly zero: a half-sine's start; the sample before
+    a record's first nonzero one (its interpolant is zero up to there); a record's first
+    sample where that is nonzero (zero before the record); no input: forever."""
+    from sms_mj.engine.deck import DeckExcitation, HalfSine
+
+    t = np.arange(0.5, 1.0, 1e-3)
+    az = np.zeros_like(t)
+    az[100:] = 2.0
+    assert DeckExcitation(az=az, t=t).rest_until() == pytest.approx(t[99])
+    assert DeckExcitation(az=az[100:], t=t[100:]).rest_until() == pytest.approx(t[100])
+    assert DeckExcitation(az=HalfSine(30.0, 0.1, start=0.2), ax=HalfSine(5.0, 0.1, start=0.4)).rest_until() == 0.2
+    assert DeckExcitation().rest_until() == np.inf
+
+
 def test_step_levels():
     assert adaptive._level(1.0, 0.01, 1.0) == 1.0
     assert adaptive._level(0.6, 0.01, 1.0) == 0.5
@@ -285,7 +348,8 @@ def test_closures_follow_the_step_under_a_bottoming_spike():
     1, impact 19: 180 g unfiltered within 2 ms, 0.8 mm of stroke left): with the closures'
     time constant held at the large step's 2 ms the linkage gives and the rebound's spring
     length came out 0.58 mm short of the reference path (itself converged: 0.04 mm from
-    dt = 2.5e-5 s); following the step (within a 4× span) it agrees to 0.1 mm."""
+    dt = 2.5e-5 s); following the step (down to 0.5 ms, an 8× span at h_L = 8 ms) it agrees
+    to 0.1 mm (with the floor at 1 ms: 0.16 mm)."""
     import tomllib
 
     from sms_mj import sweep
