@@ -168,7 +168,7 @@ def hot(model, L, V, meff, h_large, *, h_small=0.0):
 
 
 def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_after=0.0, breaks=None,
-         rest_until=0.0):
+         rest_until=0.0, quiet_from=math.inf, h_quiet=None):
     """Step ``m``/``d`` for ``duration`` s (on until a step starts at or after it) by the rule
     above, the step following the state: each chunk is taken at the current step h; the first sample whose :func:`needed_step` is
     below h cuts it one sample before, and the run goes on from there at the step that sample
@@ -199,6 +199,12 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     the starting state has no speed and its acceleration would move it by less than
     REST_DRIFT over that time, and not where the stop would be asked before it.
 
+    quiet_from, h_quiet: from ``quiet_from`` (s from the start) the deck input is zero for
+    good (:meth:`~sms_mj.engine.deck.DeckExcitation.quiet_from`) and the seat settles freely:
+    there the steps may grow past h_large up to h_quiet (h_large·2^j,
+    :func:`~sms_mj.engine.timestep.quiet_step`) by the same rule (the detector's bound, the
+    levels h_quiet/2^k), with the closures' time constant following up to h_quiet/2.
+
     Returns (t (N,) s, sensordata (N, nsensordata), qpos (N, nq), small_steps, large_steps):
     the sensors of the state each step starts from, at that state's time; small steps are all
     those below h_large."""
@@ -211,7 +217,8 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     irate = np.array([ph.sensor_slice(f"{e.name}_rate") for e in model.elements])
     ts, sds, qps = [], [], []
     counts = {"small": 0, "large": 0}
-    checked = _Checked(model, meff, h_large)
+    h_quiet = max(h_large, h_quiet or h_large)
+    checked = _Checked(model, meff, h_quiet)
     h = h_large
     n_chunk = max(1, int(round(LARGE_CHUNK_S / h_large)))
     end = t0 + (duration + h_large) * (1 + 1e-12)  # the last step then starts at or after ``duration``
@@ -220,6 +227,10 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         breaks = np.asarray(breaks, dtype=float)
     next_check = t0 + max(stop_after, STOP_EVERY_S)  # s: the next sample the stop is asked about
     tc_large = m.eq_solref[:, 0].copy()  # τ_L of each closure, the run's (simulate sets it)
+    t_quiet = t0 + quiet_from - tiny if h_quiet > h_large else math.inf
+
+    def ceiling(t):  # the largest step at time t: h_quiet once the deck is quiet for good
+        return h_quiet if t >= t_quiet else h_large
 
     def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
         return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
@@ -243,7 +254,7 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
             if left < 0.5 * h_small:
                 break
             h = max(h_small, left)
-        chunk = LARGE_CHUNK_S if h >= h_large else SMALL_CHUNK_S
+        chunk = LARGE_CHUNK_S * h / h_large if h >= h_large else SMALL_CHUNK_S  # about as many steps at any large level
         nstep = max(1, min(n_chunk, int(round(chunk / h)), int(math.floor(left / h + 0.5))))
         h_take = h
         if breaks is not None:  # no step across a breakpoint of the input: the chunk ends on it
@@ -261,11 +272,13 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
                         run += 1
                     nstep, h_take = run, gap
         m.opt.timestep = h_take
-        if m.neq:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L]
-            m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large, np.minimum(tc_large, h / 2.0)))
+        top = ceiling(float(state[0]))
+        if m.neq:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L·top/h_L]
+            m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large,
+                                                                     np.minimum(tc_large * (top / h_large), h / 2.0)))
         st, sens = _roll(m, d, state, nstep)
         L, V = lv(sens if h > h_small else sens[-1:])
-        need = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=h_large, checked=checked)
+        need = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=top, checked=checked)
                 if h > h_small else None)
         bad = need < h * (1 - 1e-9) if need is not None else None
         keep = nstep
@@ -274,13 +287,15 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
             j = int(np.argmax(bad))
             keep = max(j - 1, 0)  # cut one sample before the first that needs a smaller step
             # on at the step that sample needs (or the reference step)
-            h_next = _level(need[j], h_small, h_large)
+            h_next = _level(need[j], h_small, top)
             n_chunk = FIRST_CHUNK  # feel the way back up in short chunks
-        elif h >= h_large:
-            h_next = h
-        else:  # up again as far as the last sample allows at h_L's reach
-            up = needed_step(model, L[-1:], V[-1:], meff, h_large, h_small=h_small, h_large=h_large, checked=checked)
-            h_next = max(_level(up[0], h_small, h_large), h)
+        else:
+            top = ceiling(float(st[nstep - 1, 0]))  # the ceiling where the next chunk starts
+            if h >= top:
+                h_next = h
+            else:  # up again as far as the last sample allows at the ceiling's reach
+                up = needed_step(model, L[-1:], V[-1:], meff, top, h_small=h_small, h_large=top, checked=checked)
+                h_next = max(_level(up[0], h_small, top), h)
         if keep:  # the states the kept steps start from: this chunk's start, then st[:keep - 1]
             ts.append(np.concatenate([state[:1], st[:keep - 1, 0]]))
             sds.append(sens[:keep])

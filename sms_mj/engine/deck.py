@@ -211,6 +211,23 @@ class DeckExcitation:
                     out = min(out, float(self.t[nz[0] - 1] if nz[0] > 0 else self.t[0]))
         return max(out, 0.0)
 
+    def quiet_from(self):
+        """The time (s; 0 for no input) from which the deck is at rest for good: every channel
+        zero from then on (a half-sine's end; for a sampled channel the sample after its last
+        nonzero one, or its last sample where that is nonzero) and no pitch input at all (a
+        pitch pulse leaves the deck turning or tilted); inf with a nonzero pitch input."""
+        out = 0.0
+        for name in CHANNELS:
+            v = getattr(self, name)
+            if isinstance(v, HalfSine):
+                if v.peak != 0:
+                    out = math.inf if name == "pitch_acc" else max(out, v.end)
+            elif v is not None:
+                nz = np.flatnonzero(v != 0)
+                if nz.size:
+                    out = math.inf if name == "pitch_acc" else max(out, float(self.t[min(nz[-1] + 1, self.t.size - 1)]))
+        return out
+
     def shortest_feature(self):
         """Shortest time scale of the input (pulse duration or sample spacing), s."""
         scales = []

@@ -292,8 +292,8 @@ def compiled_for(model, deck, integrator, cache=None):
     if entry is None or entry[0].numeric("sms_mj").size[0] < block.size:
         size = max(block.size, 2 * int(entry[0].numeric("sms_mj").size[0]) if entry is not None else 0)
         m = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
-        entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep), model)
-    m, solref, flags, dt, _ = entry
+        entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep), model, {})
+    m, solref, flags, dt, _, _ = entry
     m.eq_solref[:] = solref
     m.opt.disableflags = flags
     m.opt.timestep = dt
@@ -302,6 +302,13 @@ def compiled_for(model, deck, integrator, cache=None):
     m.numeric_data[adr:adr + size] = 0.0
     m.numeric_data[adr:adr + block.size] = block
     return m
+
+
+def _memo(cache, integrator):
+    """The dict kept with ``cache``'s compile for ``integrator`` (:func:`compiled_for`), for
+    what a run derives from the model and its compile alone: the physics accessors, the time
+    steps and the rest states; dropped with the compile.  A fresh dict without a cache."""
+    return cache[integrator][5] if cache else {}
 
 
 STEPPING = ("adaptive", "reference")
@@ -369,17 +376,25 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     else:
         q0 = _cached_static(model) if start == "static" else None
     m = compiled_for(model, deck, integ, compiled_cache)
-    ph = SeatPhysics(model, m)
-    if q0 is not None:
-        ph.d.qpos[:] = q0
-    h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=deck.shortest_feature())
+    # what depends only on the model, its compile and the run's options, once per cache
+    memo = _memo(compiled_cache, integ) if initial_qpos is None else {}
+    shortest = deck.shortest_feature()
+    ph = memo.get("physics") or SeatPhysics(model, m)
+    memo["physics"] = ph
+    plan = memo.get(("choose", dt, shortest, start))
+    if plan is None:
+        if q0 is not None:
+            ph.d.qpos[:] = q0
+        h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=shortest)
+        if initial_qpos is None and start == "static" and m.neq > 0 and h < REST_DT:
+            q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
+        elif initial_qpos is None and start == "static" and m.neq > 0 and h > REST_DT:
+            # above REST_DT the run's closures have the time constant 2·h (MuJoCo's clamp): the rest
+            # state of those (seat B with its mass scaling: 1.4e-3 g of kick without this)
+            q0 = _cached_static(model, dt=h, qpos0=q0, eq_tc=2.0 * h)
+        plan = memo[("choose", dt, shortest, start)] = (h, w, name, q0)
+    h, w, name, q0 = plan
     m.opt.timestep = h
-    if initial_qpos is None and start == "static" and m.neq > 0 and h < REST_DT:
-        q0 = _cached_static(model, dt=h, qpos0=q0)  # the rest state of the closures at this step
-    elif initial_qpos is None and start == "static" and m.neq > 0 and h > REST_DT:
-        # above REST_DT the run's closures have the time constant 2·h (MuJoCo's clamp): the rest
-        # state of those (seat B with its mass scaling: 1.4e-3 g of kick without this)
-        q0 = _cached_static(model, dt=h, qpos0=q0, eq_tc=2.0 * h)
     d = ph.d
     mujoco.mj_resetData(m, d)
     if q0 is not None:
@@ -391,8 +406,13 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     # the adaptive rule is RK4's (its bounds were measured with RK4): another integrator, a
     # given step or applied loads take the reference path
     if stepping == "adaptive" and dt is None and integ == "RK4" and not np.any(d.xfrc_applied):
-        meff = ph.effective_masses(constrained=True)
-        h_large = _timestep.large_step(model, ph, meff, h_small=h, shortest=deck.shortest_feature())
+        large = memo.get(("large", shortest, start))
+        if large is None:
+            meff = ph.effective_masses(constrained=True)
+            hl = _timestep.large_step(model, ph, meff, h_small=h, shortest=shortest)
+            large = (meff, hl, _timestep.quiet_step(model, ph, meff, h_large=hl) if hl is not None else None)
+            memo[("large", shortest, start)] = large
+        meff, h_large, h_quiet = large
     if h_large is not None:
         from sms_mj.engine import adaptive
 
@@ -413,7 +433,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         t_raw, sd_raw, qp_raw, n_small, n_large = adaptive.step(m, d, model, ph, duration=duration, h_small=h,
                                                                 h_large=h_large, meff=meff, stop=stop,
                                                                 stop_after=stop_after, breaks=breaks,
-                                                                rest_until=rest)
+                                                                rest_until=rest, quiet_from=deck.quiet_from(),
+                                                                h_quiet=h_quiet)
         m.opt.timestep = h
         if t_raw.size and np.all(np.isfinite(sd_raw)):
             # the absolute seat acceleration is formed at the steps' own times (the deck there,

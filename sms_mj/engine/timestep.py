@@ -29,11 +29,13 @@ of freedom once closed, √(k/m_c) is the linearised mode's frequency itself (25
 A's stroke it falls by up to 16 % (453 kg at bottoming), so there the bound below is
 h·ω ≤ 0.33 rather than 0.3.  Elsewhere the run takes the large step
 
-    h_L = min(LARGE_MAX = 8 ms, 2.0/λ_d, 0.3/ω_j, HOT/(2 ω_rest), shortest input feature/50),
+    h_L = min(LARGE_MAX = 8 ms, 2.0/λ_d, 0.3/ω_j, HOT/(1.4 ω_rest), shortest input feature/50),
 
 λ_d the largest damper rate c/m_c (RK4 is stable on a decaying mode up to h·λ = 2.78), ω_j
 the joints' own springs, ω_rest = max √(k(L_0)/m_c) of the springs at the starting (rest)
-state, so that the rest state is well inside the bound below.  The bound that decides: at a
+state, so that the rest state is inside the bound below with room to move (REST_MARGIN =
+1.4: a speed knob, since the bound below decides; on the default sweep 1.4 let the 150 %
+runs take 8 ms where 2.0 held them at 5.8 ms, 12 % less time, with no more cut chunks).  The bound that decides: at a
 sample (tendon length L, rate V) a spring allows the step HOT·√(m_c/k), HOT = 0.3 (RK4's
 accurate bound, as for h_S), k its largest tangent stiffness at five probes in L ± 2|V|h
 (the reach of the next step, twice); a probe past the law's own limit (a zero gas column:
@@ -68,6 +70,12 @@ relative one and adding the deck on the fine grid left a bump of up to 4 % where
 sampled deck has a sharp feature), with one spline per stretch between the deck's
 breakpoints (one spline through a free fall's onset rang on both sides of it).  From the
 static equilibrium the run does not step until the deck moves (the rest state stays).
+Once the deck is quiet for good (``DeckExcitation.quiet_from``: a sea-state window's free
+settling after its last slam, 62 % of the default sweep's simulated time) the ceiling is
+the quiet step h_Q = h_L·2^j ≤ min(QUIET_MAX = 32 ms, the bounds of h_L without the
+input's), and the steps climb the levels h_Q/2^k by the same bound (seat A gas: 16 ms at
+50 and 100 %, 8 ms at 150 %; the seat's rebound through its stop transitions holds most
+of the settling at 8 ms, so the default sweep gains about 7 %).
 LARGE_MAX: 8 ms keeps every comparison set within bounds with the margins of the README's
 table; 16 ms is slower on the default sweep (the detector's reach, 2|V|h, finds more hot
 samples near the zones, and the rest bound keeps 150 % at 5.8 ms anyway).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
@@ -86,10 +94,11 @@ from sms_mj.errors import InputError
 
 ACCURATE = 0.3
 STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
-LARGE_MAX = 8e-3  # s: the largest step of the adaptive path
+LARGE_MAX = 8e-3  # s: the largest step of the adaptive path while the deck moves
+QUIET_MAX = 32e-3  # s: the largest step once the deck is quiet for good (quiet_step)
 DAMP_ACCURATE = 2.0  # h·λ bound of a damper's rate c/m_eff on the large step (RK4 is stable to 2.78 on a decaying mode; measured, see README)
 FEATURE_STEPS = 50  # large steps per shortest input feature
-REST_MARGIN = 2.0  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot
+REST_MARGIN = 1.4  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot (a speed knob: HOT decides)
 HOT = 0.3  # h·ω bound of a spring's tangent stiffness on its constrained mass, on an adaptive step (the detector)
 LARGE_GAIN = 1.5  # the adaptive path is taken only where h_L > LARGE_GAIN·h_S
 
@@ -206,24 +215,43 @@ def _down(x, digits=3):
     return math.floor(x / e) * e
 
 
-def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
-    """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
-    would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
-    (``physics.effective_masses(constrained=True)`` at the starting state)."""
+def _rates(model, physics, meff):
+    """(λ_d 1/s, ω_j rad/s, ω_rest rad/s): the largest damper rate c/m_c, the joints' own
+    springs' frequency and the springs' frequency at the starting (rest) state."""
+    from sms_mj.engine.adaptive import tangent_stiffness
+
     lam_d = 0.0
     for el, me in zip(model.elements, meff):
         if not el.is_spring and np.isfinite(me):
             lam_d = max(lam_d, el.params["c"] / me)
     wj, _ = joint_stiffest(physics.m, physics.d)
-    # the springs at the starting state (the rest state): h_L must leave it well inside the
-    # accurate bound, or every sample near rest would be hot
-    from sms_mj.engine.adaptive import tangent_stiffness
-
     L, V = physics.element_lengths(), physics.element_rates()
     w_rest = max([math.sqrt(float(tangent_stiffness(el, np.array([L[i]]), np.array([V[i]]))[0]) / me)
                   for i, (el, me) in enumerate(zip(model.elements, meff)) if el.is_spring and np.isfinite(me)] or [0.0])
-    # each bound only where it is below h_max (a vanishing rate would overflow the division)
-    h = min(h_max, DAMP_ACCURATE / lam_d if lam_d * h_max > DAMP_ACCURATE else h_max,
-            ACCURATE / wj if wj * h_max > ACCURATE else h_max,
-            HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max, shortest / FEATURE_STEPS)
+    return lam_d, wj, w_rest
+
+
+def _bounded(h_max, lam_d, wj, w_rest):
+    """min(h_max, DAMP_ACCURATE/λ_d, ACCURATE/ω_j, HOT/(REST_MARGIN·ω_rest)), s; each bound only
+    where it is below h_max (a vanishing rate would overflow the division)."""
+    return min(h_max, DAMP_ACCURATE / lam_d if lam_d * h_max > DAMP_ACCURATE else h_max,
+               ACCURATE / wj if wj * h_max > ACCURATE else h_max,
+               HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max)
+
+
+def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
+    """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
+    would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
+    (``physics.effective_masses(constrained=True)`` at the starting state)."""
+    # the springs at the starting state (the rest state): h_L must leave it inside the
+    # accurate bound, or every sample near rest would be hot
+    h = min(_bounded(h_max, *_rates(model, physics, meff)), shortest / FEATURE_STEPS)
     return h if h > LARGE_GAIN * h_small else None
+
+
+def quiet_step(model, physics, meff, *, h_large, h_max=QUIET_MAX):
+    """The largest step once the deck is quiet for good (the free settling after a window's
+    impacts, :func:`sms_mj.engine.adaptive.step`'s ``h_quiet``): the bounds of h_L without
+    the input's (there is none), up to ``h_max``, rounded down to h_large·2^j (≥ h_large), s."""
+    h = _bounded(h_max, *_rates(model, physics, meff))
+    return h_large * 2.0 ** max(0, math.floor(math.log2(h / h_large) + 1e-9))

@@ -210,6 +210,68 @@ def test_deck_rest_until():
     assert DeckExcitation().rest_until() == np.inf
 
 
+def test_deck_quiet_from():
+    """The time from which the deck is at rest for good: a half-sine's end; the sample after a
+    record's last nonzero one; a record's last sample where that is nonzero (zero after the
+    record); no input: from the start; a pitch input: never (it leaves the deck turning)."""
+    from sms_mj.engine.deck import DeckExcitation, HalfSine
+
+    t = np.arange(0.0, 1.0, 1e-3)
+    az = np.zeros_like(t)
+    az[100:400] = 2.0
+    assert DeckExcitation(az=az, t=t).quiet_from() == pytest.approx(t[400])
+    assert DeckExcitation(az=az[:300], t=t[:300]).quiet_from() == pytest.approx(t[299])
+    assert DeckExcitation(az=HalfSine(30.0, 0.1, start=0.2), ax=HalfSine(5.0, 0.1, start=0.4)).quiet_from() == 0.5
+    assert DeckExcitation().quiet_from() == 0.0
+    assert DeckExcitation(az=HalfSine(30.0, 0.1), pitch_acc=HalfSine(1.0, 0.1)).quiet_from() == np.inf
+
+
+def test_quiet_step_closed_form():
+    """The settling step: HOT/(REST_MARGIN·ω) of an undamped-enough one-degree-of-freedom seat
+    (ω = 2π·f_n), rounded down to h_L·2^j: f_n = 2 Hz gives 0.3/(1.4·12.57) = 17.1 ms → 16 ms
+    at h_L = 8 ms; f_n = 1 Hz gives 34.1 ms → QUIET_MAX = 32 ms; and never below h_L."""
+    from sms_mj.engine import timestep
+
+    for fn, want in ((2.0, 16e-3), (1.0, 32e-3), (10.0, 8e-3)):
+        sdof = sms_mj.load_model("sdof", fn_hz=fn, zeta=0.05)
+        ph = SeatPhysics(sdof, sdof.compile())
+        meff = ph.effective_masses(constrained=True)
+        assert timestep.quiet_step(sdof, ph, meff, h_large=8e-3) == pytest.approx(want)
+    assert 0.3 / (1.4 * 2 * np.pi * 2.0) == pytest.approx(17.05e-3, rel=1e-3)
+
+
+def test_steps_grow_only_once_the_deck_is_quiet(monkeypatch):
+    """After a 2 g / 400 ms half-sine on a 2 Hz seat the free settling takes 16 ms steps (the
+    quiet step) where h_L = 8 ms (the input's 400 ms/50), and no step above h_L comes before
+    the pulse's end (the pulse is longer than a chunk); the response agrees with the run held
+    at h_L (peak, extreme lengths, the whole length history) and with the reference path."""
+    from sms_mj.engine import timestep
+
+    sdof = sms_mj.load_model("sdof", fn_hz=2.0, zeta=0.05)
+    deck = sms_mj.half_sine(peak_g=2, duration_ms=400)
+    seen = []
+    roll = adaptive._roll
+
+    def spy(m, d, state, nstep):
+        seen.append((float(state[0]), float(m.opt.timestep)))
+        return roll(m, d, state, nstep)
+
+    monkeypatch.setattr(adaptive, "_roll", spy)
+    quiet = simulate(sdof, deck, duration=3.0, record_bodies=False)
+    t_h = np.array(seen)
+    assert t_h[:, 1].max() == pytest.approx(16e-3) and quiet.dt_large == pytest.approx(8e-3)
+    assert np.all(t_h[t_h[:, 1] > 8.001e-3, 0] >= 0.4 - 1e-9)
+    monkeypatch.setattr(timestep, "quiet_step", lambda *a, h_large, **k: h_large)
+    held = simulate(sdof, deck, duration=3.0, record_bodies=False)
+    ref = simulate(sdof, deck, duration=3.0, record_bodies=False, stepping="reference")
+    for other in (held, ref):
+        assert quiet.summary.peak_seat_accel_g == pytest.approx(other.summary.peak_seat_accel_g, rel=1e-3)
+        assert abs(quiet.lengths.max() - other.lengths.max()) < 1e-5
+        assert abs(quiet.lengths.min() - other.lengths.min()) < 1e-5
+        n = min(quiet.t.size, other.t.size)
+        assert np.max(np.abs(quiet.lengths[:n] - other.lengths[:n])) < 1e-4
+
+
 def test_step_levels():
     assert adaptive._level(1.0, 0.01, 1.0) == 1.0
     assert adaptive._level(0.6, 0.01, 1.0) == 0.5
