@@ -39,8 +39,17 @@ def vectorise(kernel, n_state, params):
     for all-scalar input).
     """
     loop = _make_loop(kernel, n_state + len(params))
+    scalar_loop = _make_loop(kernel, n_state + len(params), n_arrays=n_state)
 
     def wrapped(*args):
+        if all(np.ndim(p) == 0 for p in args[n_state:]):  # scalar parameters: not broadcast to arrays
+            arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args[:n_state]])
+            shape = arrays[0].shape
+            flat = [np.ascontiguousarray(a).ravel() for a in arrays]
+            out = np.empty(flat[0].size)
+            scalar_loop(out, *flat, *[float(p) for p in args[n_state:]])
+            out = out.reshape(shape)
+            return float(out) if out.ndim == 0 else out
         arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
         shape = arrays[0].shape
         flat = [np.ascontiguousarray(a).ravel() for a in arrays]
@@ -55,12 +64,15 @@ def vectorise(kernel, n_state, params):
 _LOOPS = {}
 
 
-def _make_loop(kernel, nargs):
-    key = (kernel, nargs)
+def _make_loop(kernel, nargs, n_arrays=None):
+    """A compiled loop out[i] = kernel(a0[i], …): the first ``n_arrays`` arguments (all,
+    by default) indexed per sample, the others passed as scalars."""
+    n_arrays = nargs if n_arrays is None else n_arrays
+    key = (kernel, nargs, n_arrays)
     if key in _LOOPS:
         return _LOOPS[key]
     names = ", ".join(f"a{i}" for i in range(nargs))
-    items = ", ".join(f"a{i}[i]" for i in range(nargs))
+    items = ", ".join(f"a{i}[i]" if i < n_arrays else f"a{i}" for i in range(nargs))
     src = (
         f"def loop(out, {names}):\n"
         f"    for i in range(out.size):\n"

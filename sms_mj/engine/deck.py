@@ -340,8 +340,17 @@ def _find(tg, n, t):
 @njit(cache=True)
 def deck_state(num, t):
     """(ax, az, pitch_acc, pitch_rate, pitch) at time t from a packed block ``num``."""
-    n = int(num[4])
     res = np.zeros(5)
+    _state_into(num, t, res, -1)
+    return res
+
+
+@njit(cache=True, inline="always")
+def _state_into(num, t, res, guess):
+    """Write the deck state at time t into ``res`` (5,), zero beforehand; returns the sample
+    interval k used.  guess: the interval of an earlier, smaller t (walked forward from), or
+    −1 (a bisection)."""
+    n = int(num[4])
     k = 0
     inside = False
     if n > 0:
@@ -349,7 +358,12 @@ def deck_state(num, t):
         tn = num[HEADER + n - 1]
         inside = t0 <= t <= tn
         if inside:
-            k = _find(num[HEADER:HEADER + n], n, t)
+            if guess >= 0 and num[HEADER + guess] <= t:
+                k = guess
+                while k < n - 2 and num[HEADER + k + 1] <= t:
+                    k += 1
+            else:
+                k = _find(num[HEADER:HEADER + n], n, t)
             if k >= n - 1:
                 k = n - 2
     for c in range(3):
@@ -391,10 +405,13 @@ def deck_state(num, t):
             slope = (num[pa + k + 1] - a0) / h
             res[3] = num[pr + k] + a0 * tau + 0.5 * slope * tau * tau
             res[4] = num[pg + k] + num[pr + k] * tau + 0.5 * a0 * tau * tau + slope * tau ** 3 / 6.0
-    return res
+    return k
 
 
 @njit(cache=True)
 def _deck_many(num, t, out):
+    """out[i] = the deck state at t[i] (a walk through the samples where t increases)."""
+    k = -1
     for i in range(t.size):
-        out[i, :] = deck_state(num, t[i])
+        out[i, :] = 0.0
+        k = _state_into(num, t[i], out[i], k if i > 0 and t[i] >= t[i - 1] else -1)

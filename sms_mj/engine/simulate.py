@@ -278,7 +278,7 @@ def _events(model, t, zones):
 def compiled_for(model, deck, integrator, cache=None):
     """A compiled ``MjModel`` of ``model`` driven by ``deck`` (integrator ``integrator``, step
     1 ms until set).  With a ``cache`` dict: the model is compiled once per integrator, with
-    room for the deck block (doubled when a longer deck comes), and each call returns that
+    room for twice the deck block (doubled when a longer deck comes), and each call returns that
     same ``MjModel`` with what a run changes (step, closures' time constants, flags) reset
     and ``deck``'s block written into its ``sms_mj`` numeric field (the callback reads the
     block's own sample count, so the slots past it are unused).  One run at a time: the
@@ -290,7 +290,8 @@ def compiled_for(model, deck, integrator, cache=None):
     if entry is not None and entry[4] is not model:
         entry = None  # another model description: never reuse its compile
     if entry is None or entry[0].numeric("sms_mj").size[0] < block.size:
-        size = max(block.size, 2 * int(entry[0].numeric("sms_mj").size[0]) if entry is not None else 0)
+        # room for twice this deck (a sweep's later windows are seldom twice as long)
+        size = max(2 * block.size, 2 * int(entry[0].numeric("sms_mj").size[0]) if entry is not None else 0)
         m = model.compile(dt=1e-3, integrator=integrator, numeric_size=size)
         entry = cache[integrator] = (m, m.eq_solref.copy(), int(m.opt.disableflags), float(m.opt.timestep), model, {})
     m, solref, flags, dt, _, _ = entry
@@ -371,10 +372,6 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     integ = integrator.upper()
     if integ not in _timestep.STABLE:
         raise InputError(f"integrator {integrator!r}: accepted {sorted(_timestep.STABLE)}")
-    if initial_qpos is not None:
-        q0 = np.asarray(initial_qpos, float)
-    else:
-        q0 = _cached_static(model) if start == "static" else None
     m = compiled_for(model, deck, integ, compiled_cache)
     # what depends only on the model, its compile and the run's options, once per cache
     memo = _memo(compiled_cache, integ) if initial_qpos is None else {}
@@ -383,6 +380,10 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     memo["physics"] = ph
     plan = memo.get(("choose", dt, shortest, start))
     if plan is None:
+        if initial_qpos is not None:
+            q0 = np.asarray(initial_qpos, float)
+        else:
+            q0 = _cached_static(model) if start == "static" else None
         if q0 is not None:
             ph.d.qpos[:] = q0
         h, w, name = _timestep.choose(model, ph, dt=dt, integrator=integ, shortest=shortest)
@@ -423,7 +424,9 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         if eq_tc is not None:
             m.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_REFSAFE
         if eq_tc is not None and initial_qpos is None and start == "static":
-            q0 = _cached_static(model, dt=h, qpos0=q0, eq_tc=eq_tc)
+            if ("rest", h, eq_tc) not in memo:
+                memo[("rest", h, eq_tc)] = _cached_static(model, dt=h, qpos0=q0, eq_tc=eq_tc)
+            q0 = memo[("rest", h, eq_tc)]
         mujoco.mj_resetData(m, d)
         if q0 is not None:
             d.qpos[:] = q0
@@ -436,7 +439,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
                                                                 rest_until=rest, quiet_from=deck.quiet_from(),
                                                                 h_quiet=h_quiet)
         m.opt.timestep = h
-        if t_raw.size and np.all(np.isfinite(sd_raw)):
+        finite_raw = bool(t_raw.size) and bool(np.all(np.isfinite(sd_raw))) and bool(np.all(np.isfinite(qp_raw)))
+        if finite_raw:
             # the absolute seat acceleration is formed at the steps' own times (the deck there,
             # exactly) and then resampled: resampling the relative one would add the deck's
             # sharp features smeared over a large step to the deck's exact ones (a bump)
@@ -456,9 +460,11 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         sd, qp, xp, n = _fixed_steps(m, d, ph, h, duration, record_bodies, stop, stop_after)
         steps = {"small": n, "large": 0}
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
-    if any(bad) or not np.all(np.isfinite(sd)):
+    # the adaptive output is a spline through its samples: finite where they are
+    if any(bad) or not (finite_raw if h_large is not None else np.all(np.isfinite(sd))):
         k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
-        where = f" at t = {k * h:.4g} s" if k is not None else ""
+        t_k = None if k is None else (float(t_raw[k]) if h_large is not None and k < t_raw.size else k * h)
+        where = f" at t = {t_k:.4g} s" if k is not None else ""
         said = f"; MuJoCo: {messages.last()}" if messages.count() > n_warned else ""
         raise InstabilityError(
             f"simulation of {model.name!r} became unstable{where} (MuJoCo warnings {bad}{said}, dt = {h:.3g} s, "

@@ -23,6 +23,7 @@ sickness weighting.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -88,7 +89,13 @@ def analogue_response(name, f):
 
 
 def weighting_sos(name, fs):
-    """Second-order sections (scipy ``sos``, shape (m, 6)) of weighting ``name`` at fs Hz."""
+    """Second-order sections (scipy ``sos``, shape (m, 6)) of weighting ``name`` at fs Hz (a
+    fresh copy of the design, which is made once per weighting and rate)."""
+    return _weighting_sos(name, float(fs)).copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _weighting_sos(name, fs):
     p = _params(name)
     sections = []
     for b, a, fc in _factors(p):

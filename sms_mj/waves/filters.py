@@ -23,10 +23,33 @@ def lowpass(x, *, fs, cutoff_hz, order=4, axis=0):
     if not (np.isfinite(cutoff_hz) and LOWPASS_MIN_HZ <= cutoff_hz < 0.5 * fs):
         raise InputError(f"lowpass_hz {cutoff_hz!r} is out of range: accepted {LOWPASS_MIN_HZ:g} ≤ lowpass_hz < "
                          f"{0.5 * fs:g} Hz (Nyquist, half the sampling rate)")
-    return signal.sosfiltfilt(_butter(int(order), float(cutoff_hz), float(fs)).copy(), x, axis=axis)
+    sos, zi = _butter(int(order), float(cutoff_hz), float(fs))
+    return _sosfiltfilt(sos, zi, x, axis=axis)
+
+
+def _sosfiltfilt(sos, zi, x, *, axis=0):
+    """scipy's ``sosfiltfilt(sos, x, axis=axis)`` (its default odd padding of 3·ntaps samples
+    and its initial conditions, the steady state ``zi`` = ``sosfilt_zi(sos)`` of a step,
+    scaled by the end values) with ``zi`` given, so that it is computed once per filter."""
+    x = np.moveaxis(np.asarray(x, dtype=float), axis, 0)
+    ntaps = 2 * sos.shape[0] + 1 - min(int((sos[:, 2] == 0).sum()), int((sos[:, 5] == 0).sum()))
+    edge = 3 * ntaps
+    if x.shape[0] <= edge:
+        raise ValueError(f"the input along axis {axis} needs more than {edge} samples for the zero-phase filter")
+    ext = np.concatenate([2 * x[:1] - x[edge:0:-1], x, 2 * x[-1:] - x[-2:-edge - 2:-1]])
+    z = zi.reshape((sos.shape[0], 2) + (1,) * (x.ndim - 1))
+    sos = np.array(sos)  # sosfilt writes through a writeable buffer
+    y, _ = signal.sosfilt(sos, ext, axis=0, zi=z * ext[:1])
+    y, _ = signal.sosfilt(sos, y[::-1], axis=0, zi=z * y[-1:])
+    return np.moveaxis(y[::-1][edge:-edge], 0, axis)
 
 
 @functools.lru_cache(maxsize=64)
 def _butter(order, cutoff_hz, fs):
-    """The low-pass's second-order sections (a sweep filters every window at one rate)."""
-    return signal.butter(order, cutoff_hz, btype="low", fs=fs, output="sos")
+    """The low-pass's second-order sections and their step steady state ``sosfilt_zi``, read
+    only (a sweep filters every window at one rate)."""
+    sos = signal.butter(order, cutoff_hz, btype="low", fs=fs, output="sos")
+    zi = signal.sosfilt_zi(sos)
+    sos.flags.writeable = False
+    zi.flags.writeable = False
+    return sos, zi

@@ -157,3 +157,24 @@ def test_conditioning():
         lowpass(x, fs=fs, cutoff_hz=600)
     with pytest.raises(InputError, match="moving_average 4"):
         wi.moving_average(x, 4)
+
+
+def test_lowpass_is_scipys_sosfiltfilt():
+    """The low-pass with its initial conditions computed once is scipy's ``sosfiltfilt``
+    (default odd padding), along either axis of a 2-D signal and for orders 2 and 4; the
+    cached design is read only."""
+    from scipy import signal
+
+    from sms_mj.waves.filters import _butter
+
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=(3000, 3)).cumsum(axis=0)
+    for order in (2, 4):
+        sos = signal.butter(order, 10.0, fs=4800.0, output="sos")
+        for axis, arr in ((0, x), (1, x.T)):
+            want = signal.sosfiltfilt(sos, arr, axis=axis)
+            got = lowpass(arr, fs=4800.0, cutoff_hz=10.0, order=order, axis=axis)
+            assert got.shape == arr.shape
+            assert np.max(np.abs(got - want)) < 1e-12 * np.max(np.abs(want))
+    with pytest.raises(ValueError):
+        _butter(4, 10.0, 4800.0)[0][0, 0] = 1.0
