@@ -8,15 +8,19 @@ worker, the adaptive path on one worker, and the adaptive path on all cores.  Pe
 paths are compared; an impact passes at 1 % on the peak (or 0.05 g where that is larger)
 and 0.5 mm on the length, with the same bottoming count.
 Peak memory: the largest resident set of this process and its workers (ru_maxrss).
-Last line: impacts_per_core_s (adaptive, one worker), parallel_efficiency (adaptive: impacts/s
-on N workers over N × one worker's), speedup_vs_reference (one worker each), and the worst
-per-impact differences.
+The one-worker paths run in this process; each is timed by wall clock and by this process's
+CPU time (a core-second is a second of CPU: on a shared virtual machine the wall clock also
+counts the time the machine lends elsewhere, which moved a 2 s run by ±15 % between runs).
+Last line: impacts_per_core_s (adaptive, one worker, per CPU second), parallel_efficiency
+(adaptive, wall clock: impacts/s on N workers over N × one worker's), speedup_vs_reference
+(one worker each, CPU seconds), and the worst per-impact differences.
 """
 from __future__ import annotations
 
 import os
 import resource
 import tempfile
+import time
 import tomllib
 from pathlib import Path
 
@@ -28,6 +32,20 @@ def spec():
     return sweep.parse({**d, "duration_s": 300.0, "seed": 11}, "bench")
 
 
+def one_worker(s, out, stepping):
+    """The sweep's runs on one worker in this process (the executor of ``run_sweep(workers=1)``):
+    {impacts, runs, wall_s, cpu_s}."""
+    from sms_mj.sweep.execute import SerialExecutor, execute
+    from sms_mj.sweep.results import gather
+
+    spec_ = {**s, "stepping": stepping}
+    w0, c0 = time.perf_counter(), time.process_time()
+    n = execute(spec_, out, spec_["runs"], SerialExecutor(), in_flight=1)
+    wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+    gather(spec_, out, wall, len(spec_["runs"]), n)  # impacts.parquet, as run_sweep writes it
+    return {"impacts": n, "runs": len(spec_["runs"]), "wall_s": wall, "cpu_s": cpu}
+
+
 def main():
     import pyarrow.parquet as pq
 
@@ -36,8 +54,8 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         for mode in ("reference", "adaptive"):  # warm-up: numba, the first MuJoCo compile, rest states
             sweep.run_one({**s, "stepping": mode}, s["runs"][0])
-        ref = sweep.run_sweep(s, Path(d) / "ref", workers=1, progress=False, stepping="reference")
-        ada = sweep.run_sweep(s, Path(d) / "ada", workers=1, progress=False, stepping="adaptive")
+        ref = one_worker(s, Path(d) / "ref", "reference")
+        ada = one_worker(s, Path(d) / "ada", "adaptive")
         many = sweep.run_sweep(s, Path(d) / "many", workers=n, progress=False, stepping="adaptive")
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
@@ -52,15 +70,19 @@ def main():
         worst_len = max(worst_len, dl)
         bottoming_same += a["bottoming_events"] == b["bottoming_events"]
         fails += not (dpk <= max(0.01 * a["seat_peak_g"], 0.05) and dl <= 0.5)
-    r_ref, r_ada, r_many = ref["impacts_per_s"], ada["impacts_per_s"], many["impacts_per_s"]
+    c_ref, c_ada = ref["impacts"] / ref["cpu_s"], ada["impacts"] / ada["cpu_s"]  # per CPU second
+    w_ref, w_ada, r_many = ref["impacts"] / ref["wall_s"], ada["impacts"] / ada["wall_s"], many["impacts_per_s"]
     mem = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
-    print(f"{ref['impacts']} impacts in {ref['runs']} runs of 300 s; one worker: reference {ref['wall_s']:.2f} s "
-          f"({r_ref:.2f} impacts/s), adaptive {ada['wall_s']:.2f} s ({r_ada:.2f} impacts/s); adaptive on {n} workers "
-          f"{many['wall_s']:.2f} s ({r_many:.2f} impacts/s); peak memory {mem / 1024:.0f} MiB")
+    print(f"{ref['impacts']} impacts in {ref['runs']} runs of 300 s; one worker: reference {ref['cpu_s']:.2f} s of CPU, "
+          f"{ref['wall_s']:.2f} s of wall clock ({c_ref:.2f} impacts per core-second), adaptive {ada['cpu_s']:.2f} s of "
+          f"CPU, {ada['wall_s']:.2f} s of wall clock ({c_ada:.2f}); speedup {c_ada / c_ref:.2f} by CPU time, "
+          f"{w_ada / w_ref:.2f} by wall clock")
+    print(f"adaptive on {n} workers {many['wall_s']:.2f} s ({r_many:.2f} impacts/s of wall clock); "
+          f"peak memory {mem / 1024:.0f} MiB")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
           f"{bottoming_same} of {len(rows['ref'])}")
-    print(f"impacts_per_core_s={r_ada:.2f} parallel_efficiency={r_many / (n * r_ada):.3f} "
-          f"speedup_vs_reference={r_ada / r_ref:.2f} worst_peak_diff_pct={worst_pk:.3f} worst_length_diff_mm={worst_len:.4f}")
+    print(f"impacts_per_core_s={c_ada:.2f} parallel_efficiency={r_many / (n * w_ada):.3f} "
+          f"speedup_vs_reference={c_ada / c_ref:.2f} worst_peak_diff_pct={worst_pk:.3f} worst_length_diff_mm={worst_len:.4f}")
 
 
 if __name__ == "__main__":

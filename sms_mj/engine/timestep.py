@@ -72,10 +72,13 @@ breakpoints (one spline through a free fall's onset rang on both sides of it).  
 static equilibrium the run does not step until the deck moves (the rest state stays).
 Once the deck is quiet for good (``DeckExcitation.quiet_from``: a sea-state window's free
 settling after its last slam, 62 % of the default sweep's simulated time) the ceiling is
-the quiet step h_Q = h_L·2^j ≤ min(QUIET_MAX = 32 ms, the bounds of h_L without the
+the quiet step h_Q = h_L·2^j ≤ min(QUIET_MAX = 16 ms, the bounds of h_L without the
 input's), and the steps climb the levels h_Q/2^k by the same bound (seat A gas: 16 ms at
 50 and 100 %, 8 ms at 150 %; the seat's rebound through its stop transitions holds most
-of the settling at 8 ms, so the default sweep gains about 7 %).
+of the settling at 8 ms, so the default sweep gains about 7 %).  At 32 ms (closures at
+16 ms) seat A coil's settling after an 8 g / 100 ms pulse ran 1 ms late by its third
+rebound and a grazing touch of its extension stop was lost; at 16 ms it is 0.9 ms late and
+counted, at 8 ms exact.
 LARGE_MAX: 8 ms keeps every comparison set within bounds with the margins of the README's
 table; 16 ms is slower on the default sweep (the detector's reach, 2|V|h, finds more hot
 samples near the zones, and the rest bound keeps 150 % at 5.8 ms anyway).  On issue 13's comparison sets (README, "Adaptive against reference") these rules
@@ -95,7 +98,7 @@ from sms_mj.errors import InputError
 ACCURATE = 0.3
 STABLE = {"RK4": 2.5, "EULER": 1.8, "IMPLICITFAST": 1.8, "IMPLICIT": 1.8}
 LARGE_MAX = 8e-3  # s: the largest step of the adaptive path while the deck moves
-QUIET_MAX = 32e-3  # s: the largest step once the deck is quiet for good (quiet_step)
+QUIET_MAX = 16e-3  # s: the largest step once the deck is quiet for good (quiet_step)
 DAMP_ACCURATE = 2.0  # h·λ bound of a damper's rate c/m_eff on the large step (RK4 is stable to 2.78 on a decaying mode; measured, see README)
 FEATURE_STEPS = 50  # large steps per shortest input feature
 REST_MARGIN = 1.4  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot (a speed knob: HOT decides)

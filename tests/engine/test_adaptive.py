@@ -13,10 +13,12 @@ from sms_mj.engine.simulate import simulate
 # under both; seat D is the rail principle; "legacy" is seat A coil with a legacy (jumping)
 # bottoming coil (reference step 2.5e-6 s: a short run)
 # under 7 g / 150 ms the gas at 50 % bottoms deep (1.7 mm of stroke left, 88 g unfiltered),
-# far past its law's max_stiffness (the stiffness at 10 % of the stroke)
+# far past its law's max_stiffness (the stiffness at 10 % of the stroke); after 8 g / 100 ms
+# the coil seat's settling grazes its extension stop at its third rebound (1.92 s): a
+# settling step of 32 ms ran late there and lost that touch
 CASES = [("seatA-gas", 100, (2, 300)), ("seatA-gas", 100, (8, 100)), ("seatA-gas", 50, (5, 250)),
          ("seatA-gas", 50, (7, 150)), ("seatA-gas", 150, (3, 200)), ("seatA-coil", None, (3, 200)),
-         ("seatD", None, (6, 200)), ("legacy", None, (8, 100))]
+         ("seatA-coil", None, (8, 100)), ("seatD", None, (6, 200)), ("legacy", None, (8, 100))]
 
 
 def _legacy_coil():
@@ -227,17 +229,18 @@ def test_deck_quiet_from():
 
 
 def test_quiet_step_closed_form():
-    """The settling step: HOT/(REST_MARGIN·ω) of an undamped-enough one-degree-of-freedom seat
-    (ω = 2π·f_n), rounded down to h_L·2^j: f_n = 2 Hz gives 0.3/(1.4·12.57) = 17.1 ms → 16 ms
-    at h_L = 8 ms; f_n = 1 Hz gives 34.1 ms → QUIET_MAX = 32 ms; and never below h_L."""
+    """The settling step: HOT/(REST_MARGIN·ω) of a lightly damped one-degree-of-freedom seat
+    (ω = 2π·f_n), rounded down to h_L·2^j: f_n = 3 Hz gives 0.3/(1.4·18.85) = 11.4 ms → 8 ms
+    at h_L = 4 ms; f_n = 1 Hz gives 34.1 ms → QUIET_MAX = 16 ms; f_n = 10 Hz gives 3.4 ms,
+    and the quiet step is never below h_L (8 ms)."""
     from sms_mj.engine import timestep
 
-    for fn, want in ((2.0, 16e-3), (1.0, 32e-3), (10.0, 8e-3)):
+    for fn, h_l, want in ((3.0, 4e-3, 8e-3), (1.0, 4e-3, 16e-3), (10.0, 8e-3, 8e-3)):
         sdof = sms_mj.load_model("sdof", fn_hz=fn, zeta=0.05)
         ph = SeatPhysics(sdof, sdof.compile())
         meff = ph.effective_masses(constrained=True)
-        assert timestep.quiet_step(sdof, ph, meff, h_large=8e-3) == pytest.approx(want)
-    assert 0.3 / (1.4 * 2 * np.pi * 2.0) == pytest.approx(17.05e-3, rel=1e-3)
+        assert timestep.quiet_step(sdof, ph, meff, h_large=h_l) == pytest.approx(want)
+    assert 0.3 / (1.4 * 2 * np.pi * 3.0) == pytest.approx(11.37e-3, rel=1e-3)
 
 
 def test_steps_grow_only_once_the_deck_is_quiet(monkeypatch):
