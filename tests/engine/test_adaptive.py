@@ -406,6 +406,25 @@ def test_steps_end_on_the_deck_breakpoints():
     for tb in breaks:
         assert np.min(np.abs(t - tb)) < 1e-12
     assert np.all(np.diff(t) <= 4e-3 * (1 + 1e-9)) and large > 0 and small >= 2
+    assert small + large == t.size  # every sample is a step taken, counted once
+
+
+def test_the_stop_ends_the_run_at_its_first_true_check():
+    """A stop that is true from the start, asked from stop_after = 0.1 s: the run ends on the
+    first sample at or after 0.1 s (the cadence starts there), the samples after it dropped
+    and the step counts cut with them."""
+    import mujoco
+
+    sdof = sms_mj.load_model("sdof", fn_hz=2.0, zeta=0.3)
+    m = sdof.compile()
+    ph = SeatPhysics(sdof, m)
+    meff = ph.effective_masses(constrained=True)
+    ph.d.qvel[:] = 0.2  # moving, so that nothing is skipped as rest
+    mujoco.mj_forward(m, ph.d)
+    t, sd, qp, small, large = adaptive.step(m, ph.d, sdof, ph, duration=1.0, h_small=1e-4, h_large=4e-3, meff=meff,
+                                            stop=lambda ph_, row: True, stop_after=0.1)
+    assert t[-1] == pytest.approx(0.1, abs=1e-9) and t.size == 26
+    assert small + large == t.size and sd.shape[0] == qp.shape[0] == t.size
 
 
 def test_closures_follow_the_step_under_a_bottoming_spike():
