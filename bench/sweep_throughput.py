@@ -2,15 +2,18 @@
 
 The seat and sea are the default sweep's (``sms_mj/data/default-sweep.toml``: seat A with the
 gas spring at 50, 100 and 150 %, 70 kg, FRISC at 35 kn in H1/3 = 1 m), 300 s of sea per run.
-In this process, one after the other into fresh directories: the reference path on one
-worker, the adaptive path on one worker, and the adaptive path on all cores.  Per impact
+In this process, into fresh directories: the reference and the adaptive path on one worker,
+run by run in turn (reference, adaptive, then the next run: the machine's speed drifts over
+tens of seconds, and taking the two paths in turn puts each run's pair in the same
+stretch), then the adaptive path on all cores.  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
 paths are compared; an impact passes at 1 % on the peak (or 0.05 g where that is larger)
 and 0.5 mm on the length, with the same bottoming count.
 Peak memory: the largest resident set of this process and its workers (ru_maxrss).
 The one-worker paths run in this process; each is timed by wall clock and by this process's
-CPU time (a core-second is a second of CPU: on a shared virtual machine the wall clock also
-counts the time the machine lends elsewhere, which moved a 2 s run by ±15 % between runs).
+CPU time (a core-second is a second of CPU; on this shared virtual machine both drift: the
+reference path read 37.8–44.9 s of CPU over three runs of this bench taken one path after
+the other).
 Last line: impacts_per_core_s (adaptive, one worker, per CPU second), parallel_efficiency
 (adaptive, wall clock: impacts/s on N workers over N × one worker's), speedup_vs_reference
 (one worker each, CPU seconds), and the worst per-impact differences.
@@ -32,18 +35,27 @@ def spec():
     return sweep.parse({**d, "duration_s": 300.0, "seed": 11}, "bench")
 
 
-def one_worker(s, out, stepping):
-    """The sweep's runs on one worker in this process (the executor of ``run_sweep(workers=1)``):
-    {impacts, runs, wall_s, cpu_s}."""
+def one_worker(s, outs):
+    """Each run of the sweep on one worker in this process (the executor of
+    ``run_sweep(workers=1)``), the paths ``outs`` ({stepping: folder}) in turn run by run.
+    Returns {stepping: {impacts, runs, wall_s, cpu_s}}, each folder gathered as
+    ``run_sweep`` gathers it (``impacts.parquet``)."""
     from sms_mj.sweep.execute import SerialExecutor, execute
     from sms_mj.sweep.results import gather
 
-    spec_ = {**s, "stepping": stepping}
-    w0, c0 = time.perf_counter(), time.process_time()
-    n = execute(spec_, out, spec_["runs"], SerialExecutor(), in_flight=1)
-    wall, cpu = time.perf_counter() - w0, time.process_time() - c0
-    gather(spec_, out, wall, len(spec_["runs"]), n)  # impacts.parquet, as run_sweep writes it
-    return {"impacts": n, "runs": len(spec_["runs"]), "wall_s": wall, "cpu_s": cpu}
+    tally = {m: {"impacts": 0, "runs": 0, "wall_s": 0.0, "cpu_s": 0.0} for m in outs}
+    for run in s["runs"]:
+        for mode, out in outs.items():
+            w0, c0 = time.perf_counter(), time.process_time()
+            n = execute({**s, "stepping": mode}, out, [run], SerialExecutor(), in_flight=1)
+            t = tally[mode]
+            t["wall_s"] += time.perf_counter() - w0
+            t["cpu_s"] += time.process_time() - c0
+            t["impacts"] += n
+            t["runs"] += 1
+    for mode, out in outs.items():
+        gather({**s, "stepping": mode}, out, tally[mode]["wall_s"], tally[mode]["runs"], tally[mode]["impacts"])
+    return tally
 
 
 def main():
@@ -54,8 +66,8 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         for mode in ("reference", "adaptive"):  # warm-up: numba, the first MuJoCo compile, rest states
             sweep.run_one({**s, "stepping": mode}, s["runs"][0])
-        ref = one_worker(s, Path(d) / "ref", "reference")
-        ada = one_worker(s, Path(d) / "ada", "adaptive")
+        one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
+        ref, ada = one["reference"], one["adaptive"]
         many = sweep.run_sweep(s, Path(d) / "many", workers=n, progress=False, stepping="adaptive")
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
