@@ -194,8 +194,9 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     rest_until: the caller's statement that the run starts from its static equilibrium at
     rest and that the deck input is zero until this time (s from the start,
     :meth:`~sms_mj.engine.deck.DeckExcitation.rest_until`): the state does not move there, so
-    the large steps wholly inside it are not taken; their samples are the starting state
-    (on the reference path seat A's rest state moves by about 1e-10 m in 0.3 s).  Only where
+    the large steps wholly inside it are not taken; their samples are the starting state,
+    counted as large steps (on the reference path seat A's rest state moves by about
+    1e-10 m in 0.3 s).  Only where
     the starting state has no speed and its acceleration would move it by less than
     REST_DRIFT over that time, and not where the stop would be asked before it.
 
