@@ -42,19 +42,14 @@ def vectorise(kernel, n_state, params):
     scalar_loop = _make_loop(kernel, n_state + len(params), n_arrays=n_state)
 
     def wrapped(*args):
-        if all(np.ndim(p) == 0 for p in args[n_state:]):  # scalar parameters: not broadcast to arrays
-            arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args[:n_state]])
-            shape = arrays[0].shape
-            flat = [np.ascontiguousarray(a).ravel() for a in arrays]
-            out = np.empty(flat[0].size)
-            scalar_loop(out, *flat, *[float(p) for p in args[n_state:]])
-            out = out.reshape(shape)
-            return float(out) if out.ndim == 0 else out
-        arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
+        # scalar parameters are passed as scalars (not broadcast to arrays of the state's size)
+        scalar = all(np.ndim(p) == 0 for p in args[n_state:])
+        n_arr = n_state if scalar else len(args)
+        arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args[:n_arr]])
         shape = arrays[0].shape
         flat = [np.ascontiguousarray(a).ravel() for a in arrays]
         out = np.empty(flat[0].size)
-        loop(out, *flat)
+        (scalar_loop if scalar else loop)(out, *flat, *[float(p) for p in args[n_arr:]])
         out = out.reshape(shape)
         return float(out) if out.ndim == 0 else out
 

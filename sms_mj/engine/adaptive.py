@@ -22,6 +22,7 @@ import math
 
 import mujoco
 import numpy as np
+from numba import njit
 
 from sms_mj.engine import timestep as _timestep
 
@@ -51,8 +52,6 @@ def _stiffness_loop(kernel, nparams):
     law's own scalar kernel (the one the native callback calls) with scalar parameters."""
     key = (kernel, nparams)
     if key not in _LOOPS:
-        from numba import njit
-
         ps = ", ".join(f"p{i}" for i in range(nparams))
         src = (f"def loop(out, L, V, eps, {ps}):\n"
                f"    for i in range(out.size):\n"
@@ -85,8 +84,6 @@ def _need_loop(kernel, zone_kernel, nparams):
     allows only h_small."""
     key = (kernel, zone_kernel, nparams)
     if key not in _NEED:
-        from numba import njit
-
         ps = ", ".join(f"p{i}" for i in range(nparams))
         zone = zone_kernel is not None
         src = (f"def loop(out, L, V, h, acc, me, h_small, probes, eps, {ps}):\n"
@@ -99,18 +96,18 @@ def _need_loop(kernel, zone_kernel, nparams):
                f"            x = L[i] + q * reach\n"
                f"            e = eps * max(1.0, abs(x))\n"
                f"            k = abs(kernel(x + e, V[i], {ps}) - kernel(x - e, V[i], {ps})) / (2.0 * e)\n"
-               f"            if k != k:\n"  # past the law's own limit (a zero gas column): not smooth
-               f"                crossed = True\n"
-               f"            elif k > kmax:\n"
+               "            if k != k:\n"  # past the law's own limit (a zero gas column): not smooth
+               "                crossed = True\n"
+               "            elif k > kmax:\n"
                f"                kmax = k\n"
                + (f"            z = zone(x, {ps})\n"
                   f"            if z != z0:\n"
                   f"                crossed = True\n" if zone else "")
-               + f"        s = acc * math.sqrt(me / kmax) if kmax > 0.0 else math.inf\n"
-               f"        if crossed:\n"
-               f"            s = h_small\n"
-               f"        if s < out[i]:\n"
-               f"            out[i] = s\n")
+               + "        s = acc * math.sqrt(me / kmax) if kmax > 0.0 else math.inf\n"
+               "        if crossed:\n"
+               "            s = h_small\n"
+               "        if s < out[i]:\n"
+               "            out[i] = s\n")
         ns = {"kernel": kernel, "zone": zone_kernel, "math": math}
         exec(src, ns)  # noqa: S102 - generated loop over a fixed parameter count
         _NEED[key] = njit(ns["loop"])
@@ -361,8 +358,9 @@ def resample(t, columns, h, *, breaks=None):
     one per stretch between the breaks that are sample times, so that no piece smooths
     over a kink (one spline through a kink rings on both sides of it: 0.02 g of seat
     acceleration 10 ms before a sea state's free fall, where the seat is at rest).  A piece
-    of 2 or 3 samples is a line or a parabola.  The pieces are scipy's ``CubicSpline``,
-    evaluated on the grid by :func:`_eval_uniform`."""
+    of 2 or 3 samples is a line or a parabola.  The pieces are built by :func:`_pieces`
+    (scipy ``CubicSpline``'s not-a-knot equations) and evaluated on the grid by
+    :func:`_eval_uniform`."""
     n = int(math.floor(t[-1] / h * (1 + 1e-12))) + 1
     grid = np.arange(n) * h
     out = np.empty((n, columns.shape[1]))
@@ -384,110 +382,89 @@ def resample(t, columns, h, *, breaks=None):
     return grid, out
 
 
+@njit(cache=True)
 def _pieces(t, y, cuts, c):
     """Fill ``c`` (4, N−1, k) with the ``PPoly`` coefficients of the not-a-knot cubic spline
     through (t, y) on each stretch t[cuts[i]] … t[cuts[i+1]] (scipy ``CubicSpline``'s
     equations for the slopes, a tridiagonal system solved by elimination; 2 samples: the
     line, 3: the parabola)."""
-    if "f" not in _PIECES:
-        from numba import njit
-
-        @njit(cache=True)
-        def f(t, y, cuts, c):
-            k = y.shape[1]
-            for p in range(cuts.size - 1):
-                a, z = cuts[p], cuts[p + 1]
-                n = z - a + 1
-                s = np.empty((n, k))  # the slopes at the samples
-                if n == 2:
-                    for j in range(k):
-                        d = (y[z, j] - y[a, j]) / (t[z] - t[a])
-                        s[0, j] = d
-                        s[1, j] = d
-                elif n == 3:
-                    h0, h1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
-                    for j in range(k):
-                        d0 = (y[a + 1, j] - y[a, j]) / h0
-                        d1 = (y[a + 2, j] - y[a + 1, j]) / h1
-                        q = (d1 - d0) / (h0 + h1)  # the parabola's half second derivative
-                        s[0, j] = d0 - q * h0
-                        s[1, j] = d0 + q * h0
-                        s[2, j] = d1 + q * h1
-                else:
-                    lo = np.empty(n)
-                    di = np.empty(n)
-                    up = np.empty(n)
-                    rhs = np.empty((n, k))
-                    dx0, dx1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
-                    w = t[a + 2] - t[a]
-                    lo[0], di[0], up[0] = 0.0, dx1, w
-                    for j in range(k):
-                        d0 = (y[a + 1, j] - y[a, j]) / dx0
-                        d1 = (y[a + 2, j] - y[a + 1, j]) / dx1
-                        rhs[0, j] = ((dx0 + 2.0 * w) * dx1 * d0 + dx0 * dx0 * d1) / w
-                    for i in range(1, n - 1):
-                        hl, hr = t[a + i] - t[a + i - 1], t[a + i + 1] - t[a + i]
-                        lo[i], di[i], up[i] = hr, 2.0 * (hl + hr), hl
-                        for j in range(k):
-                            dl = (y[a + i, j] - y[a + i - 1, j]) / hl
-                            dr = (y[a + i + 1, j] - y[a + i, j]) / hr
-                            rhs[i, j] = 3.0 * (hr * dl + hl * dr)
-                    dxm, dxl = t[z - 1] - t[z - 2], t[z] - t[z - 1]
-                    w = t[z] - t[z - 2]
-                    lo[n - 1], di[n - 1], up[n - 1] = w, dxm, 0.0
-                    for j in range(k):
-                        dm = (y[z - 1, j] - y[z - 2, j]) / dxm
-                        dl = (y[z, j] - y[z - 1, j]) / dxl
-                        rhs[n - 1, j] = (dxl * dxl * dm + (2.0 * w + dxl) * dxm * dl) / w
-                    for i in range(1, n):  # forward elimination
-                        m = lo[i] / di[i - 1]
-                        di[i] -= m * up[i - 1]
-                        for j in range(k):
-                            rhs[i, j] -= m * rhs[i - 1, j]
-                    for j in range(k):
-                        s[n - 1, j] = rhs[n - 1, j] / di[n - 1]
-                    for i in range(n - 2, -1, -1):
-                        for j in range(k):
-                            s[i, j] = (rhs[i, j] - up[i] * s[i + 1, j]) / di[i]
-                for i in range(n - 1):  # the Hermite pieces, as scipy's CubicHermiteSpline
-                    hi = t[a + i + 1] - t[a + i]
-                    for j in range(k):
-                        d = (y[a + i + 1, j] - y[a + i, j]) / hi
-                        t1 = (s[i, j] + s[i + 1, j] - 2.0 * d) / hi
-                        c[0, a + i, j] = t1 / hi
-                        c[1, a + i, j] = (d - s[i, j]) / hi - t1
-                        c[2, a + i, j] = s[i, j]
-                        c[3, a + i, j] = y[a + i, j]
-
-        _PIECES["f"] = f
-    _PIECES["f"](t, y, cuts, c)
+    k = y.shape[1]
+    for p in range(cuts.size - 1):
+        a, z = cuts[p], cuts[p + 1]
+        n = z - a + 1
+        s = np.empty((n, k))  # the slopes at the samples
+        if n == 2:
+            for j in range(k):
+                d = (y[z, j] - y[a, j]) / (t[z] - t[a])
+                s[0, j] = d
+                s[1, j] = d
+        elif n == 3:
+            h0, h1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
+            for j in range(k):
+                d0 = (y[a + 1, j] - y[a, j]) / h0
+                d1 = (y[a + 2, j] - y[a + 1, j]) / h1
+                q = (d1 - d0) / (h0 + h1)  # the parabola's half second derivative
+                s[0, j] = d0 - q * h0
+                s[1, j] = d0 + q * h0
+                s[2, j] = d1 + q * h1
+        else:
+            lo = np.empty(n)
+            di = np.empty(n)
+            up = np.empty(n)
+            rhs = np.empty((n, k))
+            dx0, dx1 = t[a + 1] - t[a], t[a + 2] - t[a + 1]
+            w = t[a + 2] - t[a]
+            lo[0], di[0], up[0] = 0.0, dx1, w
+            for j in range(k):
+                d0 = (y[a + 1, j] - y[a, j]) / dx0
+                d1 = (y[a + 2, j] - y[a + 1, j]) / dx1
+                rhs[0, j] = ((dx0 + 2.0 * w) * dx1 * d0 + dx0 * dx0 * d1) / w
+            for i in range(1, n - 1):
+                hl, hr = t[a + i] - t[a + i - 1], t[a + i + 1] - t[a + i]
+                lo[i], di[i], up[i] = hr, 2.0 * (hl + hr), hl
+                for j in range(k):
+                    dl = (y[a + i, j] - y[a + i - 1, j]) / hl
+                    dr = (y[a + i + 1, j] - y[a + i, j]) / hr
+                    rhs[i, j] = 3.0 * (hr * dl + hl * dr)
+            dxm, dxl = t[z - 1] - t[z - 2], t[z] - t[z - 1]
+            w = t[z] - t[z - 2]
+            lo[n - 1], di[n - 1], up[n - 1] = w, dxm, 0.0
+            for j in range(k):
+                dm = (y[z - 1, j] - y[z - 2, j]) / dxm
+                dl = (y[z, j] - y[z - 1, j]) / dxl
+                rhs[n - 1, j] = (dxl * dxl * dm + (2.0 * w + dxl) * dxm * dl) / w
+            for i in range(1, n):  # forward elimination
+                m = lo[i] / di[i - 1]
+                di[i] -= m * up[i - 1]
+                for j in range(k):
+                    rhs[i, j] -= m * rhs[i - 1, j]
+            for j in range(k):
+                s[n - 1, j] = rhs[n - 1, j] / di[n - 1]
+            for i in range(n - 2, -1, -1):
+                for j in range(k):
+                    s[i, j] = (rhs[i, j] - up[i] * s[i + 1, j]) / di[i]
+        for i in range(n - 1):  # the Hermite pieces, as scipy's CubicHermiteSpline
+            hi = t[a + i + 1] - t[a + i]
+            for j in range(k):
+                d = (y[a + i + 1, j] - y[a + i, j]) / hi
+                t1 = (s[i, j] + s[i + 1, j] - 2.0 * d) / hi
+                c[0, a + i, j] = t1 / hi
+                c[1, a + i, j] = (d - s[i, j]) / hi - t1
+                c[2, a + i, j] = s[i, j]
+                c[3, a + i, j] = y[a + i, j]
 
 
-_PIECES = {}
-
-
+@njit(cache=True)
 def _eval_uniform(c, x, h, out):
     """out[i] = the piecewise cubic (coefficients ``c`` (4, N−1, k), breakpoints ``x`` (N,),
     scipy's ``PPoly`` layout: on [x_j, x_{j+1}] the value is Σ_m c[m, j]·(g − x_j)^(3−m))
     at g = i·h, i = 0 … len(out)−1; points past x[-1] use the last piece, as ``PPoly`` does."""
-    _EVAL.setdefault("f", None)
-    if _EVAL["f"] is None:
-        from numba import njit
-
-        @njit(cache=True)
-        def f(c, x, h, out):
-            j = 0
-            last = x.size - 2
-            for i in range(out.shape[0]):
-                g = i * h
-                while j < last and g >= x[j + 1]:
-                    j += 1
-                dx = g - x[j]
-                for col in range(out.shape[1]):
-                    out[i, col] = ((c[0, j, col] * dx + c[1, j, col]) * dx + c[2, j, col]) * dx + c[3, j, col]
-
-        _EVAL["f"] = f
-    _EVAL["f"](c, x, h, out)
-
-
-_EVAL = {}
+    j = 0
+    last = x.size - 2
+    for i in range(out.shape[0]):
+        g = i * h
+        while j < last and g >= x[j + 1]:
+            j += 1
+        dx = g - x[j]
+        for col in range(out.shape[1]):
+            out[i, col] = ((c[0, j, col] * dx + c[1, j, col]) * dx + c[2, j, col]) * dx + c[3, j, col]

@@ -194,39 +194,38 @@ class DeckExcitation:
                     out += list(t[1:-1][kink * h > BREAK_TOL * peak])
         return np.unique(np.asarray(out, dtype=float))
 
-    def rest_until(self):
-        """The time (s, ≥ 0; inf for no input) up to which every channel is exactly zero: a
-        half-sine's start; for a sampled channel the sample before its first nonzero one
-        (its linear interpolant is zero up to there), or its first sample where that is
-        nonzero (zero before the record)."""
-        out = math.inf
+    def _active(self):
+        """{channel: (a, b)}: the stretch outside which each channel is exactly zero (a
+        half-sine's start and end; for a sampled channel the samples before its first and
+        after its last nonzero one, its linear interpolant being zero beyond them, or the
+        record's ends where those samples are nonzero: zero outside the record); channels
+        that are zero throughout are left out."""
+        out = {}
         for name in CHANNELS:
             v = getattr(self, name)
             if isinstance(v, HalfSine):
                 if v.peak != 0:
-                    out = min(out, v.start)
+                    out[name] = (v.start, v.end)
             elif v is not None:
                 nz = np.flatnonzero(v != 0)
                 if nz.size:
-                    out = min(out, float(self.t[nz[0] - 1] if nz[0] > 0 else self.t[0]))
-        return max(out, 0.0)
+                    out[name] = (float(self.t[max(nz[0] - 1, 0)]), float(self.t[min(nz[-1] + 1, self.t.size - 1)]))
+        return out
+
+    def rest_until(self):
+        """The time (s, ≥ 0; inf for no input) up to which every channel is exactly zero
+        (the earliest start of :meth:`_active`'s stretches)."""
+        return max(min((a for a, _ in self._active().values()), default=math.inf), 0.0)
 
     def quiet_from(self):
         """The time (s; 0 for no input) from which the deck is at rest for good: every channel
-        zero from then on (a half-sine's end; for a sampled channel the sample after its last
-        nonzero one, or its last sample where that is nonzero) and no pitch input at all (a
-        pitch pulse leaves the deck turning or tilted); inf with a nonzero pitch input."""
-        out = 0.0
-        for name in CHANNELS:
-            v = getattr(self, name)
-            if isinstance(v, HalfSine):
-                if v.peak != 0:
-                    out = math.inf if name == "pitch_acc" else max(out, v.end)
-            elif v is not None:
-                nz = np.flatnonzero(v != 0)
-                if nz.size:
-                    out = math.inf if name == "pitch_acc" else max(out, float(self.t[min(nz[-1] + 1, self.t.size - 1)]))
-        return out
+        zero from then on (the latest end of :meth:`_active`'s stretches) and no pitch input
+        at all (a pitch pulse leaves the deck turning or tilted); inf with a nonzero pitch
+        input."""
+        active = self._active()
+        if "pitch_acc" in active:
+            return math.inf
+        return max((b for _, b in active.values()), default=0.0)
 
     def shortest_feature(self):
         """Shortest time scale of the input (pulse duration or sample spacing), s."""

@@ -298,9 +298,7 @@ def compiled_for(model, deck, integrator, cache=None):
     m.eq_solref[:] = solref
     m.opt.disableflags = flags
     m.opt.timestep = dt
-    num = m.numeric("sms_mj")
-    adr, size = int(m.numeric_adr[num.id]), int(num.size[0])
-    m.numeric_data[adr:adr + size] = 0.0
+    adr = int(m.numeric_adr[m.numeric("sms_mj").id])
     m.numeric_data[adr:adr + block.size] = block
     return m
 
@@ -410,8 +408,9 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         large = memo.get(("large", shortest, start))
         if large is None:
             meff = ph.effective_masses(constrained=True)
-            hl = _timestep.large_step(model, ph, meff, h_small=h, shortest=shortest)
-            large = (meff, hl, _timestep.quiet_step(model, ph, meff, h_large=hl) if hl is not None else None)
+            r = _timestep.rates(model, ph, meff)
+            hl = _timestep.large_step(model, ph, meff, h_small=h, shortest=shortest, rates_=r)
+            large = (meff, hl, _timestep.quiet_step(model, ph, meff, h_large=hl, rates_=r) if hl is not None else None)
             memo[("large", shortest, start)] = large
         meff, h_large, h_quiet = large
     if h_large is not None:

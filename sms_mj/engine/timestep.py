@@ -218,9 +218,10 @@ def _down(x, digits=3):
     return math.floor(x / e) * e
 
 
-def _rates(model, physics, meff):
+def rates(model, physics, meff):
     """(λ_d 1/s, ω_j rad/s, ω_rest rad/s): the largest damper rate c/m_c, the joints' own
-    springs' frequency and the springs' frequency at the starting (rest) state."""
+    springs' frequency and the springs' frequency at the starting (rest) state, the rates
+    that bound :func:`large_step` and :func:`quiet_step`."""
     from sms_mj.engine.adaptive import tangent_stiffness
 
     lam_d = 0.0
@@ -242,19 +243,21 @@ def _bounded(h_max, lam_d, wj, w_rest):
                HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max)
 
 
-def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX):
+def large_step(model, physics, meff, *, h_small, shortest=math.inf, h_max=LARGE_MAX, rates_=None):
     """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
     would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
-    (``physics.effective_masses(constrained=True)`` at the starting state)."""
+    (``physics.effective_masses(constrained=True)`` at the starting state); rates_: their
+    :func:`rates`, computed here when not given."""
     # the springs at the starting state (the rest state): h_L must leave it inside the
     # accurate bound, or every sample near rest would be hot
-    h = min(_bounded(h_max, *_rates(model, physics, meff)), shortest / FEATURE_STEPS)
+    h = min(_bounded(h_max, *(rates_ or rates(model, physics, meff))), shortest / FEATURE_STEPS)
     return h if h > LARGE_GAIN * h_small else None
 
 
-def quiet_step(model, physics, meff, *, h_large, h_max=QUIET_MAX):
+def quiet_step(model, physics, meff, *, h_large, h_max=QUIET_MAX, rates_=None):
     """The largest step once the deck is quiet for good (the free settling after a window's
     impacts, :func:`sms_mj.engine.adaptive.step`'s ``h_quiet``): the bounds of h_L without
-    the input's (there is none), up to ``h_max``, rounded down to h_large·2^j (≥ h_large), s."""
-    h = _bounded(h_max, *_rates(model, physics, meff))
+    the input's (there is none), up to ``h_max``, rounded down to h_large·2^j (≥ h_large), s;
+    rates_ as for :func:`large_step`."""
+    h = _bounded(h_max, *(rates_ or rates(model, physics, meff)))
     return h_large * 2.0 ** max(0, math.floor(math.log2(h / h_large) + 1e-9))
