@@ -3,8 +3,9 @@ ones where one is (the rule is in :mod:`sms_mj.engine.timestep`).
 
 The run is stepped in chunks with ``mujoco.rollout`` (no Python per step).  A chunk is
 taken optimistically at the current step h (first the large step h_L); its tendon lengths
-and rates (sensors) are then checked sample by sample with :func:`needed_step`, the step
-each sample's springs allow (a compiled loop over the laws' own scalar kernels).  If a
+and rates (sensors) are then checked sample by sample by the rule of :func:`needed_step`,
+the step each sample's springs allow (one compiled scan over the chunk's sensor rows through
+the laws' own scalar kernels, which stops at the first sample that needs less).  If a
 sample allows less than h, the chunk is cut one sample before it (the step before the
 zone), the state is rewound to there and the run goes on at the largest level h_L/2^k that
 sample allows (at least the reference step h_S; h_S itself where a force jump of the law, or
@@ -30,6 +31,7 @@ LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
 STOP_EVERY_S = 0.05  # s: the cadence of the stop check (on the samples within a chunk)
 SMALL_CHUNK_S = 0.02  # s: the chunk at the small step before the state is checked again
 PROBES = (-1.0, -0.5, 0.0, 0.5, 1.0)
+_PROBES = np.asarray(PROBES)
 TC_SPAN = 0.125  # the closures' time constant follows the step down to this share of the run's (see step)
 GROWTH = 2  # the chunk grows by this factor per accepted chunk
 REST_DRIFT = 1e-9  # m or rad: the largest drift of a state taken as at rest (step's rest_until)
@@ -74,49 +76,88 @@ def tangent_stiffness(el, L, V, eps=1e-7):
     return out.reshape(L.shape)
 
 
-_NEED = {}
+_ALLOW = {}
 
 
-def _need_loop(kernel, zone_kernel, nparams):
-    """A compiled loop over samples: out[i] = min(out[i], the step sample i allows) for one
-    spring (the rule of :func:`needed_step`), over the law's own scalar kernels; with a
+def _allow_kernel(kernel, zone_kernel, nparams):
+    """A compiled scalar function allow(x, v, h, acc, me, h_small, probes, eps, *params): the
+    step one spring allows at length x (m) and rate v (m/s) on a step h (the rule of
+    :func:`needed_step`, over the law's own scalar kernels), at least h_small; with a
     ``zone_kernel`` (given for a law whose force jumps) any zone change within the reach
     allows only h_small."""
     key = (kernel, zone_kernel, nparams)
-    if key not in _NEED:
+    if key not in _ALLOW:
         ps = ", ".join(f"p{i}" for i in range(nparams))
         zone = zone_kernel is not None
-        src = (f"def loop(out, L, V, h, acc, me, h_small, probes, eps, {ps}):\n"
-               f"    for i in range(out.size):\n"
-               f"        reach = 2.0 * abs(V[i]) * h\n"
-               f"        kmax = 0.0\n"
-               f"        crossed = False\n"
-               + (f"        z0 = zone(L[i], {ps})\n" if zone else "")
-               + f"        for q in probes:\n"
-               f"            x = L[i] + q * reach\n"
-               f"            e = eps * max(1.0, abs(x))\n"
-               f"            k = abs(kernel(x + e, V[i], {ps}) - kernel(x - e, V[i], {ps})) / (2.0 * e)\n"
-               "            if k != k:\n"  # past the law's own limit (a zero gas column): not smooth
-               "                crossed = True\n"
-               "            elif k > kmax:\n"
-               f"                kmax = k\n"
-               + (f"            z = zone(x, {ps})\n"
-                  f"            if z != z0:\n"
-                  f"                crossed = True\n" if zone else "")
-               + "        s = acc * math.sqrt(me / kmax) if kmax > 0.0 else math.inf\n"
-               "        if crossed:\n"
-               "            s = h_small\n"
-               "        if s < out[i]:\n"
-               "            out[i] = s\n")
+        src = (f"def allow(x0, v, h, acc, me, h_small, probes, eps, {ps}):\n"
+               f"    reach = 2.0 * abs(v) * h\n"
+               f"    kmax = 0.0\n"
+               f"    crossed = False\n"
+               + (f"    z0 = zone(x0, {ps})\n" if zone else "")
+               + f"    for q in probes:\n"
+               f"        x = x0 + q * reach\n"
+               f"        e = eps * max(1.0, abs(x))\n"
+               f"        k = abs(kernel(x + e, v, {ps}) - kernel(x - e, v, {ps})) / (2.0 * e)\n"
+               "        if k != k:\n"  # past the law's own limit (a zero gas column): not smooth
+               "            crossed = True\n"
+               "        elif k > kmax:\n"
+               f"            kmax = k\n"
+               + (f"        z = zone(x, {ps})\n"
+                  f"        if z != z0:\n"
+                  f"            crossed = True\n" if zone else "")
+               + "    s = acc * math.sqrt(me / kmax) if kmax > 0.0 else math.inf\n"
+               "    if crossed or s < h_small:\n"
+               "        s = h_small\n"
+               "    return s\n")
         ns = {"kernel": kernel, "zone": zone_kernel, "math": math}
-        exec(src, ns)  # noqa: S102 - generated loop over a fixed parameter count
-        _NEED[key] = njit(ns["loop"])
-    return _NEED[key]
+        exec(src, ns)  # noqa: S102 - generated function over a fixed parameter count
+        _ALLOW[key] = njit(ns["allow"])
+    return _ALLOW[key]
+
+
+_SCANS = {}
+
+
+def _scan_kernel(allows, nparams):
+    """A compiled scan over a chunk's sensor rows for the springs of one model, each through
+    its :func:`_allow_kernel` ``allows[k]`` with ``nparams[k]`` parameters:
+    scan(sens, il, ir, me, h, top, top_new, h_small, full, acc, probes, eps, params...) →
+    (j, need_j, up): the first row j whose allowed step (the smallest over the springs, at
+    most ``top``) is below h (j = −1 where none is, or where ``full`` is False), that step,
+    and the step the last row allows at the reach of ``top_new`` and at most ``top_new``.
+    sens: (n, nsensordata); il, ir: (n_springs,) the columns of their lengths and rates; me:
+    (n_springs,) their constrained masses, kg."""
+    key = (tuple(allows), tuple(nparams))
+    if key not in _SCANS:
+        args = [", ".join(f"p{k}_{i}" for i in range(n)) for k, n in enumerate(nparams)]
+        head = "".join(f", {a}" for a in args if a)
+
+        def calls(row, hh, ceil, indent):
+            out = f"{indent}s = {ceil}\n"
+            for k, a in enumerate(args):
+                out += (f"{indent}a = allow{k}(sens[{row}, il[{k}]], sens[{row}, ir[{k}]], {hh}, acc, me[{k}], h_small, "
+                        f"probes, eps{', ' + a if a else ''})\n"
+                        f"{indent}if a < s:\n{indent}    s = a\n")
+            return out
+
+        src = (f"def scan(sens, il, ir, me, h, top, top_new, h_small, full, acc, probes, eps{head}):\n"
+               "    n = sens.shape[0]\n"
+               "    if full:\n"
+               "        for i in range(n):\n"
+               + calls("i", "h", "top", "            ")
+               + "            if s < h * (1 - 1e-9):\n"
+               "                return i, s, 0.0\n"
+               + calls("n - 1", "top_new", "top_new", "    ")
+               + "    return -1, top, s\n")
+        ns = {f"allow{k}": f for k, f in enumerate(allows)}
+        exec(src, ns)  # noqa: S102 - generated scan over a fixed set of springs
+        _SCANS[key] = njit(ns["scan"])
+    return _SCANS[key]
 
 
 class _Checked:
-    """The springs a run must check, prepared once: (index, compiled loop, parameters, m_eff);
-    springs without zones whose largest stiffness allows h_large
+    """The springs a run must check, prepared once: (index, compiled allow function,
+    parameters, m_eff); springs without zones whose largest stiffness allows h_large
     everywhere, and dampers, are left out (a law with zones can stiffen past its
     ``max_stiffness``: a gas spring beyond 10 % of its stroke)."""
 
@@ -134,7 +175,24 @@ class _Checked:
                 continue
             zk = zoned if jumps else None  # zone crossings force h_small only where the force jumps
             p = el.param_tuple()
-            self.items.append((i, _need_loop(el.module.force_kernel, zk, len(p)), p, float(meff[i])))
+            self.items.append((i, _allow_kernel(el.module.force_kernel, zk, len(p)), p, float(meff[i])))
+
+    def scanner(self, ilen, irate):
+        """scan(sens, h, top, top_new, h_small, full) → (j, need_j, up) over these springs
+        (:func:`_scan_kernel`), ``ilen``/``irate`` the sensor columns of every element."""
+        if not self.items:
+            return lambda sens, h, top, top_new, h_small, full: (-1, top, top_new)
+        f = _scan_kernel([a for _, a, _, _ in self.items], [len(p) for _, _, p, _ in self.items])
+        il = np.array([ilen[i] for i, _, _, _ in self.items], dtype=np.int64)
+        ir = np.array([irate[i] for i, _, _, _ in self.items], dtype=np.int64)
+        me = np.array([m for _, _, _, m in self.items])
+        flat = tuple(float(x) for _, _, p, _ in self.items for x in p)
+        acc = _timestep.HOT
+
+        def scan(sens, h, top, top_new, h_small, full):
+            return f(sens, il, ir, me, float(h), float(top), float(top_new), float(h_small), full, acc, _PROBES, 1e-7,
+                     *flat)
+        return scan
 
 
 def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
@@ -148,14 +206,12 @@ def needed_step(model, L, V, meff, h, *, h_small, h_large, checked=None):
     of a law with a force jump, or where a probe lies past the law's own limit (no finite
     force there).  Springs without zones whose largest stiffness allows h_large everywhere
     are skipped."""
-    n = L.shape[0]
-    out = np.full(n, float(h_large))
+    out = np.full(L.shape[0], float(h_large))
     checked = checked or _Checked(model, meff, h_large)
-    probes = np.asarray(PROBES)
-    for i, loop, p, me in checked.items:
-        loop(out, np.ascontiguousarray(L[:, i]), np.ascontiguousarray(V[:, i]), float(h), _timestep.HOT, me,
-             float(h_small), probes, 1e-7, *p)
-    return np.clip(out, h_small, h_large)
+    for i, allow, p, me in checked.items:
+        out = np.minimum(out, [allow(float(x), float(v), float(h), _timestep.HOT, me, float(h_small), _PROBES, 1e-7, *p)
+                               for x, v in zip(L[:, i], V[:, i])])
+    return out
 
 
 def hot(model, L, V, meff, h_large, *, h_small=0.0):
@@ -213,25 +269,27 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
     t0 = float(state[0])
     ilen = np.array([ph.sensor_slice(f"{e.name}_length") for e in model.elements])
     irate = np.array([ph.sensor_slice(f"{e.name}_rate") for e in model.elements])
-    ts, sds, qps = [], [], []
+    # the kept samples, chunk by chunk: (the state the chunk started from, its states, the
+    # number kept) and its sensor rows; the states each kept step starts from are the chunk's
+    # start and then its first keep − 1 states
+    pieces, sds = [], []
+    rest_rows = None
     counts = {"small": 0, "large": 0}
     h_quiet = max(h_large, h_quiet or h_large)
-    checked = _Checked(model, meff, h_quiet)
+    scan = _Checked(model, meff, h_quiet).scanner(ilen, irate)
     h = h_large
     n_chunk = max(1, int(round(LARGE_CHUNK_S / h_large)))
     end = t0 + (duration + h_large) * (1 + 1e-12)  # the last step then starts at or after ``duration``
     tiny = 1e-6 * h_small  # s: a breakpoint closer than this to the current time is reached
-    if breaks is not None:
-        breaks = np.asarray(breaks, dtype=float)
+    breaks = np.asarray(breaks if breaks is not None else (), dtype=float)
+    nb, b = breaks.size, 0  # b: the first break after the current time (time only moves on)
     next_check = t0 + max(stop_after, STOP_EVERY_S)  # s: the next sample the stop is asked about
     tc_large = m.eq_solref[:, 0].copy()  # τ_L of each closure, the run's (simulate sets it)
     t_quiet = t0 + quiet_from - tiny if h_quiet > h_large else math.inf
+    set_h = set_tc = None  # the step and the (level, ceiling) the model is set for
 
     def ceiling(t):  # the largest step at time t: h_quiet once the deck is quiet for good
         return h_quiet if t >= t_quiet else h_large
-
-    def lv(sens):  # (n, n_elements) lengths and rates, each element's column contiguous
-        return sens[:, ilen].T.copy().T, sens[:, irate].T.copy().T
 
     k_rest = int(math.floor(min(rest_until, duration) / h_large + 1e-9))
     if k_rest >= 1 and (stop is None or next_check >= t0 + rest_until):
@@ -240,14 +298,13 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         still = not np.any(d.qvel) and 0.5 * float(np.max(np.abs(d.qacc), initial=0.0)) * (k_rest * h_large) ** 2 <= REST_DRIFT
         k_rest = k_rest if still else 0
     if k_rest >= 1:
-        ts.append(t0 + h_large * np.arange(k_rest))
-        sds.append(np.tile(d.sensordata, (k_rest, 1)))
-        qps.append(np.tile(d.qpos, (k_rest, 1)))
+        rest_rows = (t0 + h_large * np.arange(k_rest), np.tile(d.sensordata, (k_rest, 1)), np.tile(d.qpos, (k_rest, 1)))
         counts["large"] += k_rest
         state[0] = t0 + k_rest * h_large
 
     while True:
-        left = end - float(state[0])
+        now = float(state[0])
+        left = end - now
         if left < 0.5 * h:
             if left < 0.5 * h_small:
                 break
@@ -255,79 +312,82 @@ def step(m, d, model, ph, *, duration, h_small, h_large, meff, stop=None, stop_a
         chunk = LARGE_CHUNK_S * h / h_large if h >= h_large else SMALL_CHUNK_S  # about as many steps at any large level
         nstep = max(1, min(n_chunk, int(round(chunk / h)), int(math.floor(left / h + 0.5))))
         h_take = h
-        if breaks is not None:  # no step across a breakpoint of the input: the chunk ends on it
-            now = float(state[0])
-            b = int(np.searchsorted(breaks, now + tiny, side="right"))
-            if b < breaks.size and now + nstep * h > breaks[b] + tiny:
-                k = int(math.floor((breaks[b] - now) / h + 1e-9))
-                if k >= 1:
-                    nstep = k
-                else:  # one short step onto it, or a run of equally spaced breaks at their spacing
-                    gap = float(breaks[b] - now)
-                    run = 1
-                    while (b + run < breaks.size and run < max(1, int(round(chunk / gap)))
-                           and abs(breaks[b + run] - breaks[b + run - 1] - gap) < tiny):
-                        run += 1
-                    nstep, h_take = run, gap
-        m.opt.timestep = h_take
-        top = ceiling(float(state[0]))
-        if m.neq:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L·top/h_L]
+        while b < nb and breaks[b] <= now + tiny:
+            b += 1
+        if b < nb and now + nstep * h > breaks[b] + tiny:  # no step across a breakpoint: the chunk ends on it
+            k = int(math.floor((breaks[b] - now) / h + 1e-9))
+            if k >= 1:
+                nstep = k
+            else:  # one short step onto it, or a run of equally spaced breaks at their spacing
+                gap = float(breaks[b] - now)
+                run = 1
+                while (b + run < nb and run < max(1, int(round(chunk / gap)))
+                       and abs(breaks[b + run] - breaks[b + run - 1] - gap) < tiny):
+                    run += 1
+                nstep, h_take = run, gap
+        if h_take != set_h:
+            m.opt.timestep = set_h = h_take
+        top = ceiling(now)
+        if m.neq and (h, top) != set_tc:  # the closures' time constant: h/2 of the level (not of a short step onto a break), within [TC_SPAN·τ_L, τ_L·top/h_L]
             m.eq_solref[:, 0] = np.maximum(2.0 * h_small, np.maximum(TC_SPAN * tc_large,
                                                                      np.minimum(tc_large * (top / h_large), h / 2.0)))
+            set_tc = (h, top)
         st, sens = _roll(m, d, state, nstep)
-        L, V = lv(sens if h > h_small else sens[-1:])
-        need = (needed_step(model, L, V, meff, h, h_small=h_small, h_large=top, checked=checked)
-                if h > h_small else None)
-        bad = need < h * (1 - 1e-9) if need is not None else None
+        top_new = ceiling(float(st[nstep - 1, 0]))  # the ceiling where the next chunk starts
+        # the first sample that needs a smaller step than h (none checked at h_small), and
+        # what the last sample allows at the next ceiling's reach
+        j, need_j, up = scan(sens, h, top, top_new, h_small, h > h_small)
         keep = nstep
         n_chunk = min(GROWTH * n_chunk, 1 << 16)
-        if bad is not None and bad.any():
-            j = int(np.argmax(bad))
+        if j >= 0:
             keep = max(j - 1, 0)  # cut one sample before the first that needs a smaller step
             # on at the step that sample needs (or the reference step)
-            h_next = _level(need[j], h_small, top)
+            h_next = _level(need_j, h_small, top)
             n_chunk = FIRST_CHUNK  # feel the way back up in short chunks
-        else:
-            top = ceiling(float(st[nstep - 1, 0]))  # the ceiling where the next chunk starts
-            if h >= top:
-                h_next = h
-            else:  # up again as far as the last sample allows at the ceiling's reach
-                up = needed_step(model, L[-1:], V[-1:], meff, top, h_small=h_small, h_large=top, checked=checked)
-                h_next = max(_level(up[0], h_small, top), h)
-        if keep:  # the states the kept steps start from: this chunk's start, then st[:keep - 1]
-            ts.append(np.concatenate([state[:1], st[:keep - 1, 0]]))
-            sds.append(sens[:keep])
-            qps.append(np.vstack([state[None, 1:1 + m.nq], st[:keep - 1, 1:1 + m.nq]]))
-            counts["large" if h_take >= h_large else "small"] += keep
-        state = st[keep - 1].copy() if keep else state
+        elif h >= top_new:
+            h_next = h
+        else:  # up again as far as the last sample allows at the ceiling's reach
+            h_next = max(_level(up, h_small, top_new), h)
         h = h_next
-        if not np.all(np.isfinite(state)):
+        if not keep:
+            continue
+        pieces.append((state, st, keep))
+        sds.append(sens[:keep])
+        counts["large" if h_take >= h_large else "small"] += keep
+        start, state = state, st[keep - 1]
+        if not math.isfinite(float(state.sum())) and not np.all(np.isfinite(state)):
             break
-        if stop is not None and keep:  # on the kept samples, every STOP_EVERY_S from stop_after
-            t_row = ts[-1]  # the times of the states sens[:keep] belong to
-            hit = None
-            for i in np.flatnonzero(t_row >= next_check - tiny):
-                if t_row[i] < next_check - tiny:
-                    continue
+        # the stop, on the kept samples, every STOP_EVERY_S from stop_after: the times of the
+        # states sens[:keep] belong to are the chunk's start and st[:keep − 1]
+        if stop is not None and (st[keep - 2, 0] if keep > 1 else start[0]) >= next_check - tiny:
+            t_row = np.concatenate([start[:1], st[:keep - 1, 0]])
+            i = int(np.searchsorted(t_row, next_check - tiny))  # the first sample at or past the check
+            while i < keep:
                 if stop(ph, sens[i]):
-                    hit = i
                     break
                 next_check = float(t_row[i]) + STOP_EVERY_S
-            if hit is not None:
-                cut = keep - (hit + 1)  # drop the samples after the stop
-                if cut:
-                    ts[-1], sds[-1], qps[-1] = ts[-1][:hit + 1], sds[-1][:hit + 1], qps[-1][:hit + 1]
-                    counts["large" if h_take >= h_large else "small"] -= cut
-                state = st[hit].copy()
+                i = int(np.searchsorted(t_row, next_check - tiny))
+            if i < keep:  # stopped at sample i: drop the samples after it
+                counts["large" if h_take >= h_large else "small"] -= keep - (i + 1)
+                pieces[-1], sds[-1] = (start, st, i + 1), sens[:i + 1]
+                state = st[i]
                 break
-    mujoco.mj_setState(m, d, state, spec)
+    mujoco.mj_setState(m, d, np.ascontiguousarray(state), spec)
     m.eq_solref[:, 0] = tc_large
-    if not ts:
+    if rest_rows is None and not pieces:
         return np.zeros(0), np.zeros((0, m.nsensordata)), np.zeros((0, m.nq)), 0, 0
-    return (np.concatenate(ts) - t0, np.concatenate(sds), np.concatenate(qps), counts["small"], counts["large"])
+    rows = np.concatenate([x for p0, st, keep in pieces for x in (p0[None, :1 + m.nq], st[:keep - 1, :1 + m.nq])]
+                          or [np.zeros((0, 1 + m.nq))])
+    t_out, qp_out, sd_out = rows[:, 0], rows[:, 1:], np.concatenate(sds or [np.zeros((0, m.nsensordata))])
+    if rest_rows is not None:
+        t_out = np.concatenate([rest_rows[0], t_out])
+        sd_out = np.concatenate([rest_rows[1], sd_out])
+        qp_out = np.concatenate([rest_rows[2], qp_out])
+    return t_out - t0, sd_out, qp_out, counts["small"], counts["large"]
 
 
 _ROLL = {}
+_CTRL = mujoco.mjtState.mjSTATE_CTRL.value
 
 
 def _roll(m, d, state, nstep):
@@ -342,8 +402,8 @@ def _roll(m, d, state, nstep):
         r = _ROLL["r"] = rollout.Rollout(nthread=0)
     st = np.empty((1, nstep, state.size))
     sens = np.empty((1, nstep, m.nsensordata))
-    r.rollout([m], [d], np.ascontiguousarray(state[None, :]), None, control_spec=mujoco.mjtState.mjSTATE_CTRL.value,
-              skip_checks=True, nstep=nstep, state=st, sensordata=sens)
+    r.rollout([m], [d], np.ascontiguousarray(state[None, :]), None, control_spec=_CTRL, skip_checks=True, nstep=nstep,
+              state=st, sensordata=sens)
     return st[0], sens[0]
 
 

@@ -12,8 +12,11 @@ whole, since its deck moves between impacts too).  Seat peaks follow
 """
 from __future__ import annotations
 
+import gc
 import math
 import time
+from collections import OrderedDict
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -204,7 +207,30 @@ def run_one(spec, run):
 
 
 def simulate_run(spec, run) -> RunOutput:
-    """Simulate one run of sweep ``spec`` (``run``: one of ``spec["runs"]``), window by window."""
+    """Simulate one run of sweep ``spec`` (``run``: one of ``spec["runs"]``), window by window.
+
+    Python's cyclic garbage collector is paused for the run (:func:`_gc_paused`): a run
+    allocates many short-lived objects (arrays, event dicts) that reference counting frees,
+    and each collection they trigger walks every object of the process (with numba and
+    scipy loaded, about 3 % of a sweep's time)."""
+    with _gc_paused():
+        return _simulate_run(spec, run)
+
+
+@contextmanager
+def _gc_paused():
+    """Pause the cyclic garbage collector (``gc.disable``) within the block, and restore its
+    state after it; cycles made meanwhile are collected at a later collection."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _simulate_run(spec, run) -> RunOutput:
     from sms_mj.engine.deck import DeckExcitation
     from sms_mj.injury import dri as dri_mod
     from sms_mj.injury.iso2631_5 import Exposure
@@ -216,16 +242,14 @@ def simulate_run(spec, run) -> RunOutput:
     sea = run["sea"]
     source = deck_source(spec, run)
     times, durs, ffs, st = source.times, source.durations, source.free_fall, source.stats
-    model, spring = build_model(spec["model"], run["params"])
+    model, spring, static_len, compiled = _prepared(spec["model"], run["params"])
     fs = RECORD_HZ
     duration = source.duration_s
     full_t = np.arange(0.0, duration, 1.0 / fs)
     seat_az = np.zeros_like(full_t)
     rows, done = [], []
     simulated = 0.0
-    static_len = _rest_length(model, spring)
     sensor = f"{spring}_length"
-    compiled = {}  # the run's model, compiled once (sms_mj.engine.simulate.compiled_for)
 
     def settled_now(ph, row):
         return settled(ph.sensor("seat_vel", row), ph.sensor(sensor, row)[0], static_len)
@@ -294,6 +318,30 @@ def simulate_run(spec, run) -> RunOutput:
         dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
         wall_s=time.perf_counter() - t_run)
     return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az, windows=done)
+
+
+_PREPARED = OrderedDict()  # (model name, params) -> (model, main spring, rest length, compile cache)
+PREPARED_MODELS = 8  # the models a process keeps prepared, the most recently used
+
+
+def _prepared(name, params):
+    """(model, name of its main spring, its static length m, its compile cache) for model
+    ``name`` with ``params`` (:func:`~sms_mj.sweep.spec.build_model`), kept per process for
+    the PREPARED_MODELS most recently used: a sweep's runs of one design point (its repeats,
+    its sea states) then share one model description, its compile
+    (:func:`sms_mj.engine.simulate.compiled_for`, the deck block rewritten for each window)
+    and its rest states, instead of building and solving them again per run.  The models are
+    the library's or the registry's, which do not change while a process runs."""
+    key = (name, tuple(sorted(params.items())))
+    hit = _PREPARED.get(key)
+    if hit is None:
+        model, spring = build_model(name, params)
+        hit = (model, spring, _rest_length(model, spring), {})
+        _PREPARED[key] = hit
+        while len(_PREPARED) > PREPARED_MODELS:
+            _PREPARED.popitem(last=False)
+    _PREPARED.move_to_end(key)
+    return hit
 
 
 def _rest_length(model, spring):

@@ -513,3 +513,40 @@ def test_needed_step_is_the_bound_at_the_stiffest_probe():
     assert want.min() < h_l  # the rule bites here
     k_half = np.max([adaptive.tangent_stiffness(el, Ls + q * reach, V) for q in (-0.5, 0.0, 0.5, 1.0)], axis=0)
     assert np.any(k > 1.1 * k_half)  # the full-reach probe is the stiffest somewhere
+
+
+@pytest.mark.parametrize("seat", ["seatA-gas", "seatA-coil"])
+def test_chunk_scan_is_needed_step(seat):
+    """The step loop's compiled scan over a chunk's sensor rows against needed_step on the
+    same lengths and rates: the first row that needs less than h, the step it needs, and
+    what the last row allows at another ceiling's reach; a chunk with no such row gives
+    j = −1; the legacy bottoming's jump (h_S where a zone change is in reach) included."""
+    model = _legacy_coil() if seat == "seatA-coil" else sms_mj.load_model(seat, setting_pct=100)
+    ph = SeatPhysics(model, model.compile())
+    meff = ph.effective_masses(constrained=True)
+    ilen = [ph.sensor_slice(f"{e.name}_length") for e in model.elements]
+    irate = [ph.sensor_slice(f"{e.name}_rate") for e in model.elements]
+    checked = adaptive._Checked(model, meff, 16e-3)
+    assert checked.items
+    scan = checked.scanner(ilen, irate)
+    rng = np.random.default_rng(5)
+    L0, h_s = ph.element_lengths(), 2e-4
+    for trial in range(40):
+        n = int(rng.integers(1, 30))
+        # lengths from rest down to deep in the bottoming zone, rates up to 3 m/s
+        L = L0[None, :] * (1 - rng.uniform(0, 0.5, (n, L0.size)) * rng.uniform(0, 1) ** 3)
+        V = rng.uniform(-3, 3, (n, L0.size)) * rng.uniform(0, 1)
+        sens = np.zeros((n, ph.m.nsensordata))
+        sens[:, ilen], sens[:, irate] = L, V
+        h, top, top_new = [8e-3, 16e-3, 4e-3][trial % 3], 8e-3 if trial % 2 else 16e-3, 16e-3
+        j, need_j, up = scan(sens, h, top, top_new, h_s, True)
+        need = adaptive.needed_step(model, L, V, meff, h, h_small=h_s, h_large=top, checked=checked)
+        bad = np.flatnonzero(need < h * (1 - 1e-9))
+        want_up = adaptive.needed_step(model, L[-1:], V[-1:], meff, top_new, h_small=h_s, h_large=top_new,
+                                       checked=checked)[0]
+        if bad.size:
+            assert (j, need_j) == (bad[0], need[bad[0]])
+        else:
+            assert (j, up) == (-1, want_up)
+        j0, _, up0 = scan(sens, h, top, top_new, h_s, False)  # at h_S: nothing is cut
+        assert (j0, up0) == (-1, want_up)
