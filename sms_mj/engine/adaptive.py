@@ -409,9 +409,9 @@ def _roll(m, d, state, nstep):
 
 def resample(t, columns, h, *, breaks=None):
     """``columns`` (N, k) at increasing times ``t`` (N,) on the uniform grid 0, h, 2h, … up to
-    t[-1]: returns (grid (n,), (n, k)), a not-a-knot cubic spline through the samples (its
-    error on a mode of frequency ω sampled at step h is about (hω)⁴/384 of its amplitude;
-    linear interpolation would lose up to (hω)²/8 at a peak).
+    t[-1]: returns (grid (n,), (n, k) column-major), a not-a-knot cubic spline through the
+    samples (its error on a mode of frequency ω sampled at step h is about (hω)⁴/384 of its
+    amplitude; linear interpolation would lose up to (hω)²/8 at a peak).
 
     breaks: optional times (s) where the signals may have a kink (the deck input's
     breakpoints, which :func:`step` lands a sample on): the spline is then taken piecewise,
@@ -423,7 +423,7 @@ def resample(t, columns, h, *, breaks=None):
     :func:`_eval_uniform`."""
     n = int(math.floor(t[-1] / h * (1 + 1e-12))) + 1
     grid = np.arange(n) * h
-    out = np.empty((n, columns.shape[1]))
+    out = np.empty((n, columns.shape[1]), order="F")  # column-major: each signal contiguous
     if t.size < 2:
         out[:] = columns[:1]
         return grid, out
@@ -519,12 +519,19 @@ def _eval_uniform(c, x, h, out):
     """out[i] = the piecewise cubic (coefficients ``c`` (4, N−1, k), breakpoints ``x`` (N,),
     scipy's ``PPoly`` layout: on [x_j, x_{j+1}] the value is Σ_m c[m, j]·(g − x_j)^(3−m))
     at g = i·h, i = 0 … len(out)−1; points past x[-1] use the last piece, as ``PPoly`` does."""
+    n = out.shape[0]
+    piece = np.empty(n, dtype=np.int64)
+    dxs = np.empty(n)
     j = 0
     last = x.size - 2
-    for i in range(out.shape[0]):
+    for i in range(n):
         g = i * h
         while j < last and g >= x[j + 1]:
             j += 1
-        dx = g - x[j]
-        for col in range(out.shape[1]):
+        piece[i] = j
+        dxs[i] = g - x[j]
+    for col in range(out.shape[1]):  # column by column: ``out`` is column-major
+        for i in range(n):
+            j = piece[i]
+            dx = dxs[i]
             out[i, col] = ((c[0, j, col] * dx + c[1, j, col]) * dx + c[2, j, col]) * dx + c[3, j, col]

@@ -12,7 +12,9 @@ Between samples the input is taken as linear (first-order hold); for that input 
 solution over one step is closed-form, so the discrete response is exact at every
 sample, not a time-stepping approximation.  Where δ changes sign inside a step the
 crossing is located on the closed form (bisection to 1e-12 of the step) and the step
-is finished with the other regime's parameters.
+is finished with the other regime's parameters.  With one regime (the DRI model) the
+step's closed form is a fixed linear map of (δ, δ', a_k, the input's slope), applied as
+its eight coefficients, taken once per record from the closed form.
 """
 from __future__ import annotations
 
@@ -66,6 +68,19 @@ def _response(a, dt, w_neg, z_neg, w_pos, z_pos):
     v = np.zeros(n)
     xc = 0.0
     vc = 0.0
+    if w_pos == w_neg and z_pos == z_neg:
+        # one regime: the step's closed form is linear in (x, v, u0, s), so it is applied as
+        # its coefficients, taken once (the closed form at unit states and inputs)
+        xx, vx = _advance(1.0, 0.0, 0.0, 0.0, w_pos, z_pos, dt)
+        xv, vv = _advance(0.0, 1.0, 0.0, 0.0, w_pos, z_pos, dt)
+        xu, vu = _advance(0.0, 0.0, 1.0, 0.0, w_pos, z_pos, dt)
+        xs, vs = _advance(0.0, 0.0, 0.0, 1.0, w_pos, z_pos, dt)
+        for k in range(n - 1):
+            s = (a[k + 1] - a[k]) / dt
+            xc, vc = xx * xc + xv * vc + xu * a[k] + xs * s, vx * xc + vv * vc + vu * a[k] + vs * s
+            x[k + 1] = xc
+            v[k + 1] = vc
+        return x, v
     for k in range(n - 1):
         u0 = a[k]
         s = (a[k + 1] - a[k]) / dt

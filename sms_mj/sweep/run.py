@@ -235,7 +235,8 @@ def _simulate_run(spec, run) -> RunOutput:
     from sms_mj.injury import dri as dri_mod
     from sms_mj.injury.iso2631_5 import Exposure
     from sms_mj.injury.records import SeatRecord
-    from sms_mj.api import metrics
+    from sms_mj.injury.iso2631_1 import health_metrics
+    from sms_mj.injury.iso2631_5 import iso2631_5_2004
     from sms_mj.engine.simulate import simulate
 
     t_run = time.perf_counter()
@@ -291,9 +292,11 @@ def _simulate_run(spec, run) -> RunOutput:
                 settled=at_rest, filter_hz=cut))
     exposure = {}
     if rows:
+        # the two exposure families of :func:`sms_mj.api.metrics`, called as it calls them (the
+        # sweep's impacts have their own peaks, so the record's peaks are not read)
         rec = SeatRecord(full_t, {"az": seat_az}, label=f"run {run['run']}")
-        m = metrics(rec, exposure=Exposure(**spec["exposure"]), only=("iso2631-1", "iso2631-5")).to_dict()
-        i1, i5 = m["iso2631_1"], m["iso2631_5"]
+        exp = Exposure(**spec["exposure"])
+        i1, (i5, _) = health_metrics(rec, hours_per_day=exp.hours_per_day), iso2631_5_2004(rec, exp)
         exposure = {"aw_z": i1["z"]["aw"], "vdv_z": i1["z"]["vdv"], "a8": i1["a8"], "vdv_daily": i1["vdv_daily"],
                     "Sed_MPa": i5["Sed_MPa"],
                     "R": i5["R"], "R_modified": i5["R_modified"], "probability_modified": i5["probability_modified"]}

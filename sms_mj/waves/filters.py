@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 
 import numpy as np
+from numba import njit
 from scipy import signal
 
 from sms_mj.errors import InputError
@@ -37,11 +38,35 @@ def _sosfiltfilt(sos, zi, x, *, axis=0):
     if x.shape[0] <= edge:
         raise ValueError(f"the input along axis {axis} needs more than {edge} samples for the zero-phase filter")
     ext = np.concatenate([2 * x[:1] - x[edge:0:-1], x, 2 * x[-1:] - x[-2:-edge - 2:-1]])
-    z = zi.reshape((sos.shape[0], 2) + (1,) * (x.ndim - 1))
-    sos = np.array(sos)  # sosfilt writes through a writeable buffer
-    y, _ = signal.sosfilt(sos, ext, axis=0, zi=z * ext[:1])
-    y, _ = signal.sosfilt(sos, y[::-1], axis=0, zi=z * y[-1:])
-    return np.moveaxis(y[::-1][edge:-edge], 0, axis)
+    y = np.ascontiguousarray(ext.reshape(ext.shape[0], -1).T)  # (signals, samples)
+    _sosfilt_zi(sos, y, zi, False)
+    _sosfilt_zi(sos, y, zi, True)
+    return np.moveaxis(y.T.reshape(ext.shape)[edge:-edge], 0, axis)
+
+
+@njit(cache=True)
+def _sosfilt_zi(sos, y, zi, backward):
+    """scipy's ``sosfilt`` in place along each row of ``y`` (signals, samples), forward or
+    backward, from the initial conditions ``zi`` (sections, 2) scaled by the row's first
+    sample in that direction (direct form II transposed, a0 = 1, as scipy computes it)."""
+    ns, n = y.shape
+    z = np.empty((sos.shape[0], 2))
+    for r in range(ns):
+        k0 = n - 1 if backward else 0
+        step = -1 if backward else 1
+        for q in range(sos.shape[0]):
+            z[q, 0] = zi[q, 0] * y[r, k0]
+            z[q, 1] = zi[q, 1] * y[r, k0]
+        k = k0
+        for _ in range(n):
+            xc = y[r, k]
+            for q in range(sos.shape[0]):
+                xn = sos[q, 0] * xc + z[q, 0]
+                z[q, 0] = sos[q, 1] * xc - sos[q, 4] * xn + z[q, 1]
+                z[q, 1] = sos[q, 2] * xc - sos[q, 5] * xn
+                xc = xn
+            y[r, k] = xc
+            k += step
 
 
 @functools.lru_cache(maxsize=64)
