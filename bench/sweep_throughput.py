@@ -5,7 +5,10 @@ gas spring at 50, 100 and 150 %, 70 kg, FRISC at 35 kn in H1/3 = 1 m), 300 s of 
 In this process, into fresh directories: the reference and the adaptive path on one worker,
 run by run in turn (reference, adaptive, then the next run: the machine's speed drifts over
 tens of seconds, and taking the two paths in turn puts each run's pair in the same
-stretch), then the adaptive path on all cores.  Per impact
+stretch), then the adaptive sweep (``run_sweep``) on one worker and on all cores in turn,
+three times: the parallel efficiency is the median pair's (the one-worker wall clock over n
+times the n-worker one, each pair within a few seconds, so that the machine's drift over the
+run does not enter it; single sweeps of about 1.5 s on two workers read 0.68–0.95).  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
 paths are compared; an impact passes at 1 % on the peak (or 0.05 g where that is larger)
 and 0.5 mm on the length, with the same bottoming count.
@@ -15,8 +18,8 @@ CPU time (a core-second is a second of CPU; on this shared virtual machine both 
 reference path read 37.8–44.9 s of CPU over three runs of this bench taken one path after
 the other).
 Last line: impacts_per_core_s (adaptive, one worker, per CPU second), parallel_efficiency
-(adaptive, wall clock: impacts/s on N workers over N × one worker's), speedup_vs_reference
-(one worker each, CPU seconds), and the worst per-impact differences.
+(adaptive, wall clock: impacts/s on N workers over N × one worker's, the median pair),
+speedup_vs_reference (one worker each, CPU seconds), and the worst per-impact differences.
 """
 from __future__ import annotations
 
@@ -28,6 +31,8 @@ import tomllib
 from pathlib import Path
 
 from sms_mj import sweep
+
+PAIRS = 3  # (one worker, all workers) sweeps taken in turn for the parallel efficiency
 
 
 def spec():
@@ -68,7 +73,12 @@ def main():
             sweep.run_one({**s, "stepping": mode}, s["runs"][0])
         one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
         ref, ada = one["reference"], one["adaptive"]
-        many = sweep.run_sweep(s, Path(d) / "many", workers=n, progress=False, stepping="adaptive")
+        # parallel efficiency: the adaptive sweep on one worker and on all n, in turn, PAIRS times
+        pairs = []
+        for k in range(PAIRS):
+            w1, wn = (sweep.run_sweep(s, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
+                                      stepping="adaptive")["wall_s"] for w in (1, n))
+            pairs.append((w1, wn))
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
     worst_pk = worst_len = 0.0
@@ -83,17 +93,20 @@ def main():
         bottoming_same += a["bottoming_events"] == b["bottoming_events"]
         fails += not (dpk <= max(0.01 * a["seat_peak_g"], 0.05) and dl <= 0.5)
     c_ref, c_ada = ref["impacts"] / ref["cpu_s"], ada["impacts"] / ada["cpu_s"]  # per CPU second
-    w_ref, w_ada, r_many = ref["impacts"] / ref["wall_s"], ada["impacts"] / ada["wall_s"], many["impacts_per_s"]
+    effs = sorted(w1 / (n * wn) for w1, wn in pairs)
+    eff = effs[len(effs) // 2]  # the median pair
+    w_ref, w_ada = ref["impacts"] / ref["wall_s"], ada["impacts"] / ada["wall_s"]
     mem = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
     print(f"{ref['impacts']} impacts in {ref['runs']} runs of 300 s; one worker: reference {ref['cpu_s']:.2f} s of CPU, "
           f"{ref['wall_s']:.2f} s of wall clock ({c_ref:.2f} impacts per core-second), adaptive {ada['cpu_s']:.2f} s of "
           f"CPU, {ada['wall_s']:.2f} s of wall clock ({c_ada:.2f}); speedup {c_ada / c_ref:.2f} by CPU time, "
           f"{w_ada / w_ref:.2f} by wall clock")
-    print(f"adaptive on {n} workers {many['wall_s']:.2f} s ({r_many:.2f} impacts/s of wall clock); "
+    print(f"adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
+          + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
           f"{bottoming_same} of {len(rows['ref'])}")
-    print(f"impacts_per_core_s={c_ada:.2f} parallel_efficiency={r_many / (n * w_ada):.3f} "
+    print(f"impacts_per_core_s={c_ada:.2f} parallel_efficiency={eff:.3f} "
           f"speedup_vs_reference={c_ada / c_ref:.2f} worst_peak_diff_pct={worst_pk:.3f} worst_length_diff_mm={worst_len:.4f}")
 
 
