@@ -436,7 +436,7 @@ def resample(t, columns, h, *, breaks=None):
     cuts.append(t.size - 1)
     t = np.ascontiguousarray(t, dtype=float)
     y = np.ascontiguousarray(columns, dtype=float)
-    c = np.empty((4, t.size - 1, y.shape[1]))
+    c = np.empty((y.shape[1], t.size - 1, 4))
     _pieces(t, y, np.asarray(cuts, dtype=np.int64), c)
     _eval_uniform(c, t, float(h), out)
     return grid, out
@@ -444,10 +444,10 @@ def resample(t, columns, h, *, breaks=None):
 
 @njit(cache=True)
 def _pieces(t, y, cuts, c):
-    """Fill ``c`` (4, N−1, k) with the ``PPoly`` coefficients of the not-a-knot cubic spline
-    through (t, y) on each stretch t[cuts[i]] … t[cuts[i+1]] (scipy ``CubicSpline``'s
-    equations for the slopes, a tridiagonal system solved by elimination; 2 samples: the
-    line, 3: the parabola)."""
+    """Fill ``c`` (k, N−1, 4) with the ``PPoly`` coefficients (per column and piece, highest
+    power first) of the not-a-knot cubic spline through (t, y) on each stretch
+    t[cuts[i]] … t[cuts[i+1]] (scipy ``CubicSpline``'s equations for the slopes, a
+    tridiagonal system solved by elimination; 2 samples: the line, 3: the parabola)."""
     k = y.shape[1]
     for p in range(cuts.size - 1):
         a, z = cuts[p], cuts[p + 1]
@@ -508,16 +508,17 @@ def _pieces(t, y, cuts, c):
             for j in range(k):
                 d = (y[a + i + 1, j] - y[a + i, j]) / hi
                 t1 = (s[i, j] + s[i + 1, j] - 2.0 * d) / hi
-                c[0, a + i, j] = t1 / hi
-                c[1, a + i, j] = (d - s[i, j]) / hi - t1
-                c[2, a + i, j] = s[i, j]
-                c[3, a + i, j] = y[a + i, j]
+                c[j, a + i, 0] = t1 / hi
+                c[j, a + i, 1] = (d - s[i, j]) / hi - t1
+                c[j, a + i, 2] = s[i, j]
+                c[j, a + i, 3] = y[a + i, j]
 
 
 @njit(cache=True)
 def _eval_uniform(c, x, h, out):
-    """out[i] = the piecewise cubic (coefficients ``c`` (4, N−1, k), breakpoints ``x`` (N,),
-    scipy's ``PPoly`` layout: on [x_j, x_{j+1}] the value is Σ_m c[m, j]·(g − x_j)^(3−m))
+    """out[i] = the piecewise cubic (coefficients ``c`` (k, N−1, 4), breakpoints ``x`` (N,),
+    scipy's ``PPoly`` coefficients per column: on [x_j, x_{j+1}] column q is
+    Σ_m c[q, j, m]·(g − x_j)^(3−m))
     at g = i·h, i = 0 … len(out)−1; points past x[-1] use the last piece, as ``PPoly`` does."""
     n = out.shape[0]
     piece = np.empty(n, dtype=np.int64)
@@ -534,4 +535,4 @@ def _eval_uniform(c, x, h, out):
         for i in range(n):
             j = piece[i]
             dx = dxs[i]
-            out[i, col] = ((c[0, j, col] * dx + c[1, j, col]) * dx + c[2, j, col]) * dx + c[3, j, col]
+            out[i, col] = ((c[col, j, 0] * dx + c[col, j, 1]) * dx + c[col, j, 2]) * dx + c[col, j, 3]

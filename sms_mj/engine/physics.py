@@ -106,13 +106,13 @@ class SeatPhysics:
 
 
 def absolute_acceleration(deck_state, r, v, a_rel):
-    om = deck_state["pitch_rate"][:, None]
-    al = deck_state["pitch_acc"][:, None]
-    Om = np.zeros_like(r)
-    Om[:, 1] = om[:, 0]
-    Al = np.zeros_like(r)
-    Al[:, 1] = al[:, 0]
-    aO = np.zeros_like(r)
-    aO[:, 0] = deck_state["ax"]
-    aO[:, 2] = deck_state["az"]
-    return aO + np.cross(Al, r) + np.cross(Om, np.cross(Om, r)) + 2 * np.cross(Om, v) + a_rel
+    """a = a_O + Ω̇×r + Ω×(Ω×r) + 2Ω×v + a_rel with Ω = (0, ω, 0), Ω̇ = (0, α, 0) (pitch about
+    the deck's y axis), written out by component (the cross products' y parts vanish):
+    a_x = a_Ox + α r_z − ω² r_x + 2ω v_z + a_rel,x,  a_y = a_rel,y,
+    a_z = a_Oz − α r_x − ω² r_z − 2ω v_x + a_rel,z.  Shapes (n, 3), m/s²."""
+    om, al = deck_state["pitch_rate"], deck_state["pitch_acc"]
+    out = np.empty(np.shape(a_rel))
+    out[:, 0] = deck_state["ax"] + al * r[:, 2] - om * (om * r[:, 0]) + 2 * (om * v[:, 2]) + a_rel[:, 0]
+    out[:, 1] = a_rel[:, 1]
+    out[:, 2] = deck_state["az"] - al * r[:, 0] - om * (om * r[:, 2]) - 2 * (om * v[:, 0]) + a_rel[:, 2]
+    return out

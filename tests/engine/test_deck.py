@@ -153,3 +153,21 @@ def test_sampled_record_deck_velocity_is_the_exact_integral():
         # the record starts with a step (0.5, 1.0 at t = 0.05): the fine trapezoids smear it over
         # one 1e-6 s step, ≤ 5e-7 m/s; 1e-6 demanded
         np.testing.assert_allclose(v[:, i], np.interp(tq, tf, ref), rtol=0, atol=1e-6)
+
+
+def test_absolute_acceleration_is_the_rigid_frame_formula():
+    """The seat's absolute acceleration in deck axes against a = a_O + Ω̇×r + Ω×(Ω×r) + 2Ω×v
+    + a_rel written with cross products, Ω = (0, ω, 0) and Ω̇ = (0, α, 0), on random
+    states with pitch rate and pitch acceleration."""
+    from sms_mj.engine.physics import absolute_acceleration
+
+    rng = np.random.default_rng(3)
+    n = 50
+    r, v, a = (rng.normal(0, s, (n, 3)) for s in (0.5, 2.0, 30.0))
+    deck = {"ax": rng.normal(0, 5, n), "az": rng.normal(0, 20, n), "pitch_rate": rng.normal(0, 1, n),
+            "pitch_acc": rng.normal(0, 10, n), "pitch": np.zeros(n)}
+    Om = np.stack([np.zeros(n), deck["pitch_rate"], np.zeros(n)], axis=1)
+    Al = np.stack([np.zeros(n), deck["pitch_acc"], np.zeros(n)], axis=1)
+    aO = np.stack([deck["ax"], np.zeros(n), deck["az"]], axis=1)
+    want = aO + np.cross(Al, r) + np.cross(Om, np.cross(Om, r)) + 2 * np.cross(Om, v) + a
+    assert absolute_acceleration(deck, r, v, a) == pytest.approx(want, rel=1e-12, abs=1e-12)
