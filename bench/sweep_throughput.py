@@ -5,10 +5,13 @@ gas spring at 50, 100 and 150 %, 70 kg, FRISC at 35 kn in H1/3 = 1 m), 300 s of 
 In this process, into fresh directories: the reference and the adaptive path on one worker,
 run by run in turn (reference, adaptive, then the next run: the machine's speed drifts over
 tens of seconds, and taking the two paths in turn puts each run's pair in the same
-stretch), then the adaptive sweep (``run_sweep``) on one worker and on all cores in turn,
-three times: the parallel efficiency is the median pair's (the one-worker wall clock over n
-times the n-worker one, each pair within a few seconds, so that the machine's drift over the
-run does not enter it; single sweeps of about 1.5 s on two workers read 0.68–0.95).  Per impact
+stretch), then the default sweep itself (600 s per run) with the adaptive path
+(``run_sweep``) on one worker and on all cores in turn, three times: the parallel efficiency
+is the median pair's (the one-worker wall clock over n times the n-worker one, each pair
+within a few seconds, so that the machine's drift does not enter it; single 300 s sweeps
+of about 1.5 s on two workers read 0.68–0.95).  Each fresh worker's first run pays about
+0.15 s for its copy-on-write page faults (13 000 pages of the forked process, measured),
+a share of a short sweep that a long one does not have.  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
 paths are compared; an impact passes at 1 % on the peak (or 0.05 g where that is larger)
 and 0.5 mm on the length, with the same bottoming count.
@@ -33,11 +36,12 @@ from pathlib import Path
 from sms_mj import sweep
 
 PAIRS = 3  # (one worker, all workers) sweeps taken in turn for the parallel efficiency
+EFF_DURATION_S = 600.0  # s of sea per run there: the default sweep's own
 
 
-def spec():
+def spec(duration_s=300.0):
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
-    return sweep.parse({**d, "duration_s": 300.0, "seed": 11}, "bench")
+    return sweep.parse({**d, "duration_s": duration_s, "seed": 11}, "bench")
 
 
 def one_worker(s, outs):
@@ -74,9 +78,9 @@ def main():
         one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
         ref, ada = one["reference"], one["adaptive"]
         # parallel efficiency: the adaptive sweep on one worker and on all n, in turn, PAIRS times
-        pairs = []
+        pairs, full = [], spec(EFF_DURATION_S)
         for k in range(PAIRS):
-            w1, wn = (sweep.run_sweep(s, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
+            w1, wn = (sweep.run_sweep(full, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
                                       stepping="adaptive")["wall_s"] for w in (1, n))
             pairs.append((w1, wn))
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
@@ -101,7 +105,7 @@ def main():
           f"{ref['wall_s']:.2f} s of wall clock ({c_ref:.2f} impacts per core-second), adaptive {ada['cpu_s']:.2f} s of "
           f"CPU, {ada['wall_s']:.2f} s of wall clock ({c_ada:.2f}); speedup {c_ada / c_ref:.2f} by CPU time, "
           f"{w_ada / w_ref:.2f} by wall clock")
-    print(f"adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
+    print(f"the default sweep (600 s per run), adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
           + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
