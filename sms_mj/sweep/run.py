@@ -9,6 +9,9 @@ settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk on the whole
 (zero between windows, where the deck of a sea state is at rest; a deck record is simulated
 whole, since its deck moves between impacts too).  Seat peaks follow
 :mod:`sms_mj.injury.conventions` (10 Hz), DRI and the exposure metrics the unfiltered seat.
+A process keeps the models of the design points it ran last (:func:`_prepared`: the model,
+its compile and its rest states), so a design point's repeats and sea states build and
+solve them once; a run's results do not depend on what the process ran before (tested).
 """
 from __future__ import annotations
 

@@ -550,3 +550,23 @@ def test_chunk_scan_is_needed_step(seat):
             assert (j, up) == (-1, want_up)
         j0, _, up0 = scan(sens, h, top, top_new, h_s, False)  # at h_S: nothing is cut
         assert (j0, up0) == (-1, want_up)
+
+
+@pytest.mark.parametrize("duration", [0.35, 1.2])
+def test_the_run_ends_at_its_duration(duration, monkeypatch):
+    """adaptive.step goes on until a step starts at or after the duration and no further:
+    its last sample (the state the last step starts from) lies within one quiet step of the
+    duration (a run that went on would cost time only, its output cut to the duration)."""
+    model = sms_mj.load_model("seatA-gas", setting_pct=100)
+    seen = {}
+    step = adaptive.step
+
+    def spy(*a, **k):
+        out = step(*a, **k)
+        seen["t"], seen["h"] = out[0], max(k["h_large"], k["h_quiet"] or 0.0)
+        return out
+
+    monkeypatch.setattr(adaptive, "step", spy)
+    res = simulate(model, sms_mj.half_sine(peak_g=4, duration_ms=200), duration=duration, record_bodies=False)
+    assert res.stepping == "adaptive"
+    assert duration - seen["h"] <= seen["t"][-1] <= duration + seen["h"]
