@@ -31,6 +31,7 @@ import numpy as np
 from scipy import signal
 
 from sms_mj.errors import InputError
+from sms_mj.waves.filters import sosfilt
 
 
 @dataclass(frozen=True)
@@ -148,7 +149,7 @@ def weight(x, fs, name):
     up, fs_w = working_rate(name, fs)
     if up > 1:
         x = signal.resample_poly(np.asarray(x, dtype=float), up, 1)
-    return signal.sosfilt(weighting_sos(name, fs_w), x), fs_w
+    return sosfilt(weighting_sos(name, fs_w), x), fs_w
 
 
 def _params(name):

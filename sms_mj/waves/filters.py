@@ -44,6 +44,15 @@ def _sosfiltfilt(sos, zi, x, *, axis=0):
     return np.moveaxis(y.T.reshape(ext.shape)[edge:-edge], 0, axis)
 
 
+def sosfilt(sos, x):
+    """scipy's ``sosfilt(sos, x)`` of a 1-D signal ``x`` from rest (zero initial conditions):
+    the same direct form II transposed recurrence, compiled.  Returns a new (n,) array."""
+    y = np.array(x, dtype=float, ndmin=1).reshape(1, -1)
+    sos = np.ascontiguousarray(sos, dtype=float)
+    _sosfilt_zi(sos, y, np.zeros((sos.shape[0], 2)), False)
+    return y[0]
+
+
 @njit(cache=True)
 def _sosfilt_zi(sos, y, zi, backward):
     """scipy's ``sosfilt`` in place along each row of ``y`` (signals, samples), forward or

@@ -178,3 +178,17 @@ def test_lowpass_is_scipys_sosfiltfilt():
             assert np.max(np.abs(got - want)) < 1e-12 * np.max(np.abs(want))
     with pytest.raises(ValueError):
         _butter(4, 10.0, 4800.0)[0][0, 0] = 1.0
+
+
+def test_sosfilt_is_scipys_sosfilt():
+    """The compiled causal filter from rest is scipy's ``sosfilt`` on the ISO 2631-1
+    weightings' sections (band-pass, several sections) and a Butterworth low-pass."""
+    from scipy import signal
+
+    from sms_mj.injury.weighting import weighting_sos
+    from sms_mj.waves.filters import sosfilt
+
+    x = np.random.default_rng(6).normal(size=5000)
+    for sos in (weighting_sos("Wk", 2000.0), weighting_sos("Wd", 2000.0), signal.butter(6, 40.0, fs=2000.0, output="sos")):
+        want = signal.sosfilt(sos, x)
+        assert np.max(np.abs(sosfilt(sos, x) - want)) <= 1e-12 * np.max(np.abs(want))
