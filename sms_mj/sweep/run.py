@@ -9,14 +9,15 @@ settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk on the whole
 (zero between windows, where the deck of a sea state is at rest; a deck record is simulated
 whole, since its deck moves between impacts too).  Seat peaks follow
 :mod:`sms_mj.injury.conventions` (10 Hz), DRI and the exposure metrics the unfiltered seat.
-A process keeps the models of the design points it ran last (:func:`_prepared`: the model,
+A thread keeps the models of the design points it ran last (:func:`_prepared`: the model,
 its compile and its rest states), so a design point's repeats and sea states build and
-solve them once; a run's results do not depend on what the process ran before (tested).
+solve them once; a run's results do not depend on what the thread ran before (tested).
 """
 from __future__ import annotations
 
 import gc
 import math
+import threading
 import time
 from collections import OrderedDict
 from contextlib import contextmanager
@@ -326,27 +327,39 @@ def _simulate_run(spec, run) -> RunOutput:
     return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az, windows=done)
 
 
-_PREPARED = OrderedDict()  # (model name, params) -> (model, main spring, rest length, compile cache)
-PREPARED_MODELS = 8  # the models a process keeps prepared, the most recently used
+_LOCAL = threading.local()  # per thread: a compile and its MjData serve one run at a time
+PREPARED_MODELS = 8  # the models a thread keeps prepared, the most recently used
+
+
+def _prepared_cache():
+    """This thread's OrderedDict (model name, params) → (model, main spring, rest length,
+    compile cache) of :func:`_prepared`."""
+    cache = getattr(_LOCAL, "prepared", None)
+    if cache is None:
+        cache = _LOCAL.prepared = OrderedDict()
+    return cache
 
 
 def _prepared(name, params):
     """(model, name of its main spring, its static length m, its compile cache) for model
-    ``name`` with ``params`` (:func:`~sms_mj.sweep.spec.build_model`), kept per process for
+    ``name`` with ``params`` (:func:`~sms_mj.sweep.spec.build_model`), kept per thread for
     the PREPARED_MODELS most recently used: a sweep's runs of one design point (its repeats,
     its sea states) then share one model description, its compile
     (:func:`sms_mj.engine.simulate.compiled_for`, the deck block rewritten for each window)
-    and its rest states, instead of building and solving them again per run.  The models are
-    the library's or the registry's, which do not change while a process runs."""
+    and its rest states, instead of building and solving them again per run.  Per thread,
+    since a compile and its data serve one run at a time (a Dask worker may run several
+    threads).  The models are the library's or the registry's, which do not change while a
+    process runs."""
+    cache = _prepared_cache()
     key = (name, tuple(sorted(params.items())))
-    hit = _PREPARED.get(key)
+    hit = cache.get(key)
     if hit is None:
         model, spring = build_model(name, params)
         hit = (model, spring, _rest_length(model, spring), {})
-        _PREPARED[key] = hit
-        while len(_PREPARED) > PREPARED_MODELS:
-            _PREPARED.popitem(last=False)
-    _PREPARED.move_to_end(key)
+        cache[key] = hit
+        while len(cache) > PREPARED_MODELS:
+            cache.popitem(last=False)
+    cache.move_to_end(key)
     return hit
 
 

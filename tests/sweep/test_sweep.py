@@ -58,10 +58,11 @@ def test_same_results_for_any_worker_count_and_dask(tmp_path, capsys):
         assert a[0].equals(b[0]) and a[1].equals(b[1])
 
 
-def test_runs_of_one_model_in_one_process_equal_fresh_ones(monkeypatch):
-    """A process keeps each design point's model, compile and rest states for its next runs
+def test_runs_of_one_model_in_one_process_equal_fresh_ones():
+    """A thread keeps each design point's model, compile and rest states for its next runs
     (sweep.run._prepared): seat A's runs taken one after another, and in reverse order, in
-    one process equal each run taken in a fresh state (nothing prepared), value for value."""
+    one process equal each run taken in a fresh state (nothing prepared), value for value;
+    two threads running those runs at once get the same values, each with its own models."""
     import tomllib
 
     from sms_mj.sweep import run as run_mod
@@ -74,16 +75,21 @@ def test_runs_of_one_model_in_one_process_equal_fresh_ones(monkeypatch):
         out = {}
         for r in order:
             if fresh:
-                monkeypatch.setattr(run_mod, "_PREPARED", type(run_mod._PREPARED)())
+                run_mod._prepared_cache().clear()
             imp, rr = sweep.run_one(spec, r)
             out[r["run"]] = ([x.to_dict() for x in imp], {k: v for k, v in rr.to_dict().items() if k != "wall_s"})
         return out
 
     want = rows(spec["runs"], fresh=True)
     assert sum(len(v[0]) for v in want.values()) >= 4  # impacts to compare
-    monkeypatch.setattr(run_mod, "_PREPARED", type(run_mod._PREPARED)())
+    run_mod._prepared_cache().clear()
     assert rows(spec["runs"], fresh=False) == want
     assert rows(spec["runs"][::-1], fresh=False) == want
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(2) as ex:
+        got = list(ex.map(lambda order: rows(order, fresh=False), [spec["runs"], spec["runs"][::-1]]))
+    assert got == [want, want]
 
 
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
