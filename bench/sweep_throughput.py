@@ -105,7 +105,7 @@ def main():
           f"{ref['wall_s']:.2f} s of wall clock ({c_ref:.2f} impacts per core-second), adaptive {ada['cpu_s']:.2f} s of "
           f"CPU, {ada['wall_s']:.2f} s of wall clock ({c_ada:.2f}); speedup {c_ada / c_ref:.2f} by CPU time, "
           f"{w_ada / w_ref:.2f} by wall clock")
-    print(f"the default sweep (600 s per run), adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
+    print(f"the default sweep ({EFF_DURATION_S:g} s per run), adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
           + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "

@@ -237,10 +237,9 @@ def _gc_paused():
 def _simulate_run(spec, run) -> RunOutput:
     from sms_mj.engine.deck import DeckExcitation
     from sms_mj.injury import dri as dri_mod
-    from sms_mj.injury.iso2631_5 import Exposure
-    from sms_mj.injury.records import SeatRecord
     from sms_mj.injury.iso2631_1 import health_metrics
-    from sms_mj.injury.iso2631_5 import iso2631_5_2004
+    from sms_mj.injury.iso2631_5 import Exposure, iso2631_5_2004
+    from sms_mj.injury.records import SeatRecord
     from sms_mj.engine.simulate import simulate
 
     t_run = time.perf_counter()

@@ -59,6 +59,8 @@ def _sosfilt_zi(sos, y, zi, backward):
     backward, from the initial conditions ``zi`` (sections, 2) scaled by the row's first
     sample in that direction (direct form II transposed, a0 = 1, as scipy computes it)."""
     ns, n = y.shape
+    if n == 0:  # nothing to filter (and no first sample to scale the initial conditions by)
+        return
     z = np.empty((sos.shape[0], 2))
     for r in range(ns):
         k0 = n - 1 if backward else 0

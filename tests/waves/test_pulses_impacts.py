@@ -192,3 +192,4 @@ def test_sosfilt_is_scipys_sosfilt():
     for sos in (weighting_sos("Wk", 2000.0), weighting_sos("Wd", 2000.0), signal.butter(6, 40.0, fs=2000.0, output="sos")):
         want = signal.sosfilt(sos, x)
         assert np.max(np.abs(sosfilt(sos, x) - want)) <= 1e-12 * np.max(np.abs(want))
+    assert sosfilt(sos, np.zeros(0)).shape == (0,)  # an empty signal: nothing read past its end
