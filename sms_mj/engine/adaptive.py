@@ -410,36 +410,74 @@ def _roll(m, d, state, nstep):
 def resample(t, columns, h, *, breaks=None):
     """``columns`` (N, k) at increasing times ``t`` (N,) on the uniform grid 0, h, 2h, … up to
     t[-1]: returns (grid (n,), (n, k) column-major), a not-a-knot cubic spline through the
-    samples (its error on a mode of frequency ω sampled at step h is about (hω)⁴/384 of its
-    amplitude; linear interpolation would lose up to (hω)²/8 at a peak).
+    samples (:class:`Spline`, every column evaluated)."""
+    sp = Spline(t, columns, h, breaks=breaks)
+    return np.arange(sp.n) * h, sp.columns(0, columns.shape[1])
+
+
+class Spline:
+    """The not-a-knot cubic spline through ``columns`` (N, k) at increasing times ``t`` (N,),
+    for the uniform grid 0, h, 2h, … up to t[-1] (``n`` samples); :meth:`columns` evaluates
+    a range of its columns there, :meth:`rows` some grid samples of them.  Its error on a mode
+    of frequency ω sampled at step h is about (hω)⁴/384 of its amplitude (linear
+    interpolation would lose up to (hω)²/8 at a peak).
 
     breaks: optional times (s) where the signals may have a kink (the deck input's
     breakpoints, which :func:`step` lands a sample on): the spline is then taken piecewise,
     one per stretch between the breaks that are sample times, so that no piece smooths
     over a kink (one spline through a kink rings on both sides of it: 0.02 g of seat
     acceleration 10 ms before a sea state's free fall, where the seat is at rest).  A piece
-    of 2 or 3 samples is a line or a parabola.  The pieces are built by :func:`_pieces`
-    (scipy ``CubicSpline``'s not-a-knot equations) and evaluated on the grid by
-    :func:`_eval_uniform`."""
-    n = int(math.floor(t[-1] / h * (1 + 1e-12))) + 1
-    grid = np.arange(n) * h
-    out = np.empty((n, columns.shape[1]), order="F")  # column-major: each signal contiguous
-    if t.size < 2:
-        out[:] = columns[:1]
-        return grid, out
-    cuts = [0]
-    if breaks is not None and len(breaks):
-        b = np.asarray(breaks, dtype=float)
-        k = np.clip(np.searchsorted(t, b), 0, t.size - 1)
-        near = np.abs(t[k] - b) <= 1e-9 * max(1.0, float(t[-1]))
-        cuts += sorted({int(i) for i in k[near] if 0 < i < t.size - 1})
-    cuts.append(t.size - 1)
-    t = np.ascontiguousarray(t, dtype=float)
-    y = np.ascontiguousarray(columns, dtype=float)
-    c = np.empty((y.shape[1], t.size - 1, 4))
-    _pieces(t, y, np.asarray(cuts, dtype=np.int64), c)
-    _eval_uniform(c, t, float(h), out)
-    return grid, out
+    of 2 or 3 samples is a line or a parabola.  The pieces are built at construction by
+    :func:`_pieces` (scipy ``CubicSpline``'s equations: the work of N samples); a column's
+    evaluation is the work of n grid samples (:func:`_eval_uniform`), done only for the
+    columns asked for."""
+
+    def __init__(self, t, columns, h, *, breaks=None):
+        t = np.ascontiguousarray(t, dtype=float)
+        y = np.ascontiguousarray(columns, dtype=float)
+        self.h, self.k = float(h), y.shape[1]
+        self.n = int(math.floor(t[-1] / h * (1 + 1e-12))) + 1
+        self._t, self._first = t, (y[:1] if t.size < 2 else None)
+        self._piece = self._dx = None
+        if t.size < 2:
+            return
+        cuts = [0]
+        if breaks is not None and len(breaks):
+            b = np.asarray(breaks, dtype=float)
+            i = np.clip(np.searchsorted(t, b), 0, t.size - 1)
+            near = np.abs(t[i] - b) <= 1e-9 * max(1.0, float(t[-1]))
+            cuts += sorted({int(j) for j in i[near] if 0 < j < t.size - 1})
+        cuts.append(t.size - 1)
+        self._c = np.empty((self.k, t.size - 1, 4))
+        _pieces(t, y, np.asarray(cuts, dtype=np.int64), self._c)
+
+    def _located(self):
+        if self._piece is None:
+            self._piece, self._dx = np.empty(self.n, dtype=np.int64), np.empty(self.n)
+            _locate(self._t, self.h, self._piece, self._dx)
+        return self._piece, self._dx
+
+    def columns(self, lo, hi, n=None):
+        """Columns lo … hi−1 on the grid's first ``n`` samples (default: all): (n, hi − lo),
+        column-major."""
+        n = self.n if n is None else min(int(n), self.n)
+        out = np.empty((n, hi - lo), order="F")  # column-major: each signal contiguous
+        if self._first is not None:
+            out[:] = self._first[:, lo:hi]
+            return out
+        piece, dx = self._located()
+        _eval_uniform(self._c[lo:hi], piece[:n], dx[:n], out)
+        return out
+
+    def rows(self, lo, hi, idx):
+        """Columns lo … hi−1 at grid samples ``idx`` (m,): (m, hi − lo)."""
+        idx = np.asarray(idx, dtype=np.int64)
+        if self._first is not None:
+            return np.repeat(self._first[:, lo:hi], idx.size, axis=0)
+        piece, dx = self._located()
+        out = np.empty((idx.size, hi - lo), order="F")
+        _eval_uniform(self._c[lo:hi], piece[idx], dx[idx], out)
+        return out
 
 
 @njit(cache=True)
@@ -515,24 +553,27 @@ def _pieces(t, y, cuts, c):
 
 
 @njit(cache=True)
-def _eval_uniform(c, x, h, out):
-    """out[i] = the piecewise cubic (coefficients ``c`` (k, N−1, 4), breakpoints ``x`` (N,),
-    scipy's ``PPoly`` coefficients per column: on [x_j, x_{j+1}] column q is
-    Σ_m c[q, j, m]·(g − x_j)^(3−m))
-    at g = i·h, i = 0 … len(out)−1; points past x[-1] use the last piece, as ``PPoly`` does."""
-    n = out.shape[0]
-    piece = np.empty(n, dtype=np.int64)
-    dxs = np.empty(n)
+def _locate(x, h, piece, dx):
+    """For the grid g = i·h, i = 0 … len(piece)−1: the piece j of breakpoints ``x`` (N,) that
+    holds g (x_j ≤ g < x_{j+1}; points past x[-1] in the last piece, as ``PPoly`` does), into
+    ``piece``, and g − x_j into ``dx``."""
     j = 0
     last = x.size - 2
-    for i in range(n):
+    for i in range(piece.size):
         g = i * h
         while j < last and g >= x[j + 1]:
             j += 1
         piece[i] = j
-        dxs[i] = g - x[j]
+        dx[i] = g - x[j]
+
+
+@njit(cache=True)
+def _eval_uniform(c, piece, dxs, out):
+    """out[i] = the piecewise cubic (coefficients ``c`` (k, N−1, 4), scipy's ``PPoly``
+    coefficients per column: on piece j column q is Σ_m c[q, j, m]·dx^(3−m)) at the point
+    ``dxs[i]`` into piece ``piece[i]`` (:func:`_locate`)."""
     for col in range(out.shape[1]):  # column by column: ``out`` is column-major
-        for i in range(n):
+        for i in range(out.shape[0]):
             j = piece[i]
             dx = dxs[i]
             out[i, col] = ((c[col, j, 0] * dx + c[col, j, 1]) * dx + c[col, j, 2]) * dx + c[col, j, 3]

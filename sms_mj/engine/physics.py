@@ -24,6 +24,11 @@ class SeatPhysics:
         src = self.d.sensordata if data is None else data
         return src[..., adr:adr + dim]
 
+    def sensor_span(self, name):
+        """(first column, components) of sensor ``name`` in a sensordata row."""
+        adr, dim = self._sensor[name]
+        return int(adr), int(dim)
+
     def sensor_slice(self, name):
         """Column of a scalar sensor in a sensordata row (an int index)."""
         adr, dim = self._sensor[name]

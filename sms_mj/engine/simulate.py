@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import partial
 
 import mujoco
 import numpy as np
@@ -202,7 +203,12 @@ def _dense_mass(m, d):
 
 @dataclass
 class Result:
-    """Time histories of one run (arrays of shape (n,) or (n, k); SI, deck axes)."""
+    """Time histories of one run (arrays of shape (n,) or (n, k); SI, deck axes).
+
+    The fields in :data:`LAZY_FIELDS` (seat_rel_pos, seat_rel_vel, seat_rel_acc, rates,
+    angle, qpos) may be given as a function of no arguments that returns the array: it is
+    called on the field's first read and its array kept (the adaptive path's are evaluated
+    from its spline only when read, :class:`_Grid`)."""
 
     model: object
     t: np.ndarray
@@ -258,6 +264,68 @@ class Result:
     @property
     def springs(self):
         return [i for i, e in enumerate(self.model.elements) if e.is_spring]
+
+
+LAZY_FIELDS = ("seat_rel_pos", "seat_rel_vel", "seat_rel_acc", "rates", "angle", "qpos")
+
+
+def _lazy_field(name):
+    key = f"_lazy_{name}"
+
+    def get(self):
+        v = self.__dict__[key]
+        if callable(v):
+            v = self.__dict__[key] = v()
+        return v
+
+    def put(self, value):
+        self.__dict__[key] = value
+
+    return property(get, put, doc=f"``{name}``: evaluated on first read where it was given as a function")
+
+
+for _name in LAZY_FIELDS:
+    setattr(Result, _name, _lazy_field(_name))
+
+
+class _Grid:
+    """A run's sensors and joint positions on its output grid (``n`` samples): from arrays
+    (``sd`` (n, nsensordata), ``qp`` (n, nq)), or evaluated from the adaptive path's
+    :class:`~sms_mj.engine.adaptive.Spline` (columns: the sensordata, then qpos) column by
+    column when asked for."""
+
+    def __init__(self, ph, n, *, sd=None, qp=None, spline=None):
+        self.n, self.sd, self._qp, self._spline = int(n), sd, qp, spline
+        self._span, self._nsd, self._nq = ph.sensor_span, ph.m.nsensordata, ph.m.nq
+
+    def sensor(self, name, *, copy=False):
+        """Sensor ``name`` on the grid: (n, dim)."""
+        a, dim = self._span(name)
+        if self._spline is not None:
+            return self._spline.columns(a, a + dim, self.n)
+        out = self.sd[:, a:a + dim]
+        return out.copy() if copy else out
+
+    def sensor_rows(self, name, idx):
+        """Sensor ``name`` at grid samples ``idx`` (m,): (m, dim)."""
+        a, dim = self._span(name)
+        if self._spline is not None:
+            return self._spline.rows(a, a + dim, idx)
+        return self.sd[np.asarray(idx), a:a + dim]
+
+    def stacked(self, names):
+        """Scalar sensors ``names`` side by side: (n, len(names))."""
+        return np.stack([self.sensor(nm)[:, 0] for nm in names], axis=1)
+
+    def angle(self, offset):
+        """The seat angle, rad (sensor ``angle`` + ``offset``): (n,)."""
+        return self.sensor("angle")[:, 0] + offset
+
+    def qpos(self):
+        """Joint positions on the grid: (n, nq)."""
+        if self._spline is not None:
+            return self._spline.columns(self._nsd, self._nsd + self._nq, self.n)
+        return self._qp
 
 
 def _events(model, t, zones):
@@ -445,22 +513,24 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             # sharp features smeared over a large step to the deck's exact ones (a bump)
             acc_raw = absolute_acceleration(deck.evaluate(t_raw), ph.sensor("seat_pos", sd_raw),
                                             ph.sensor("seat_vel", sd_raw), ph.sensor("seat_acc", sd_raw))
-            _, cols = adaptive.resample(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h, breaks=breaks)
-            cols = cols[:int(round(duration / h)) + 1]  # the reference path's samples: 0, h, …, duration
-            sd, qp = cols[:, :m.nsensordata], cols[:, m.nsensordata:m.nsensordata + m.nq]
-            seat_acc_ada = cols[:, m.nsensordata + m.nq:]
+            spline = adaptive.Spline(t_raw, np.hstack([sd_raw, qp_raw, acc_raw]), h, breaks=breaks)
+            n = min(spline.n, int(round(duration / h)) + 1)  # the reference path's samples: 0, h, …, duration
+            grid = _Grid(ph, n, spline=spline)
+            seat_acc_ada = spline.columns(m.nsensordata + m.nq, m.nsensordata + m.nq + 3, n)
         else:
-            sd, qp = sd_raw if sd_raw.size else np.full((1, m.nsensordata), np.nan), qp_raw
-            seat_acc_ada = None
-        n = sd.shape[0]
-        xp = _body_positions(m, qp) if record_bodies else np.empty((0, m.nbody, 3))
+            sd = sd_raw if sd_raw.size else np.full((1, m.nsensordata), np.nan)
+            grid, seat_acc_ada = _Grid(ph, sd.shape[0], sd=sd, qp=qp_raw), None
+        n = grid.n
+        xp = _body_positions(m, grid.qpos()) if record_bodies else np.empty((0, m.nbody, 3))
         steps = {"small": n_small, "large": n_large}
     else:
         sd, qp, xp, n = _fixed_steps(m, d, ph, h, duration, record_bodies, stop, stop_after)
+        grid = _Grid(ph, n, sd=sd, qp=qp)
         steps = {"small": n, "large": 0}
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
     # the adaptive output is a spline through its samples: finite where they are
     if any(bad) or not (finite_raw if h_large is not None else np.all(np.isfinite(sd))):
+        sd = grid.sd if grid.sd is not None else np.zeros((1, m.nsensordata))  # a spline: finite samples
         k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
         t_k = None if k is None else (float(t_raw[k]) if h_large is not None and k < t_raw.size else k * h)
         where = f" at t = {t_k:.4g} s" if k is not None else ""
@@ -471,37 +541,33 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
             f"retry with dt {h / 4:.3g} or less, or check that no element is driven past its limits")
     t = np.arange(n) * h
     ds = deck.evaluate(t)
-    rel_pos = ph.sensor("seat_pos", sd)
-    rel_vel = ph.sensor("seat_vel", sd)
-    rel_acc = ph.sensor("seat_acc", sd).copy()
-    if h_large is not None and seat_acc_ada is not None and seat_acc_ada.shape == rel_acc.shape:
+    if h_large is not None and seat_acc_ada is not None and seat_acc_ada.shape == (n, 3):
         seat_acc = seat_acc_ada
     else:
-        seat_acc = absolute_acceleration(ds, rel_pos, rel_vel, rel_acc)
-    L = np.stack([ph.sensor(f"{e.name}_length", sd)[:, 0] for e in model.elements], axis=1)
-    V = np.stack([ph.sensor(f"{e.name}_rate", sd)[:, 0] for e in model.elements], axis=1)
+        seat_acc = absolute_acceleration(ds, grid.sensor("seat_pos"), grid.sensor("seat_vel"), grid.sensor("seat_acc"))
+    L = np.stack([grid.sensor(f"{e.name}_length")[:, 0] for e in model.elements], axis=1)
     Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
     for i, e in enumerate(model.elements):
         # the end points passed through each other: the length reached (nearly) zero within
         # one step, i.e. a cusp where the length rate flips sign
         k = int(np.argmin(L[:, i]))
-        vk = max(abs(V[max(k - 1, 0), i]), abs(V[min(k + 1, n - 1), i]))
+        vk = float(np.max(np.abs(grid.sensor_rows(f"{e.name}_rate", [max(k - 1, 0), min(k + 1, n - 1)]))))
         if L[k, i] < 1e-3 * L[0, i] or L[k, i] < 1.5 * vk * h:
             raise InstabilityError(
                 f"element '{e.name}' collapsed to zero length at t = {t[k]:.4g} s (from {L[0, i]:.4g} m): "
                 "its end points passed through each other, so the result would be wrong; "
                 "lengthen the element (for sdof: the parameter spring_length) or add bottoming")
-    angle = None
-    if model.angle_joint is not None:
-        angle = ph.sensor("angle", sd)[:, 0] + model.angle_offset
+    rates = partial(grid.stacked, [f"{e.name}_rate" for e in model.elements])
+    rel_acc = partial(grid.sensor, "seat_acc", copy=True)
+    angle = partial(grid.angle, model.angle_offset) if model.angle_joint is not None else None
     if lowpass_hz:
         seat_acc = lowpass(seat_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
-        rel_acc = lowpass(rel_acc, fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
+        rel_acc = lowpass(rel_acc(), fs=1.0 / h, cutoff_hz=lowpass_hz, order=lowpass_order)
     res = Result(model=model, t=t, dt=h, omega_max=w, stiffest=name, deck=ds,
-                 seat_rel_pos=rel_pos, seat_rel_vel=rel_vel,
+                 seat_rel_pos=partial(grid.sensor, "seat_pos"), seat_rel_vel=partial(grid.sensor, "seat_vel"),
                  seat_rel_acc=rel_acc, seat_acc=seat_acc, element_names=[e.name for e in model.elements],
-                 lengths=L, rates=V, zones=Z, events=_events(model, t, Z), angle=angle,
-                 qpos=qp, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
+                 lengths=L, rates=rates, zones=Z, events=_events(model, t, Z), angle=angle,
+                 qpos=grid.qpos, body_pos=xp, lowpass_hz=lowpass_hz, stepping="reference" if h_large is None else "adaptive",
                  dt_large=h_large, steps=steps, _deck_input=deck)
     return res
 

@@ -19,7 +19,10 @@ Formulas implemented (thesis section 3.3.1; a_w is the weighted acceleration, m/
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 
 from sms_mj.errors import InputError
 from sms_mj.injury.weighting import rate_problem, weight, working_rate
@@ -69,6 +72,31 @@ def vibration_dose_value(aw, fs):
     return float(np.sum(np.square(np.square(aw))) / fs) ** 0.25
 
 
+@njit(cache=True)
+def _weighted_sums(aw, m):
+    """One pass over the weighted record aw (n,) m/s²: (Σ a², Σ a⁴, max |a|, the largest
+    mean square over m consecutive samples).  The sums run in order, so that the running
+    mean square is :func:`running_rms`'s own arithmetic (the difference of the cumulative
+    sum of squares m samples apart), its largest value squared."""
+    n = aw.size
+    ring = np.zeros(m + 1)  # the cumulative sums c_{i−m} … c_i, c_0 = 0
+    c = s4 = peak = 0.0
+    best = -np.inf
+    for i in range(n):
+        x = aw[i]
+        q = x * x
+        c += q
+        s4 += q * q
+        if abs(x) > peak:
+            peak = abs(x)
+        ring[(i + 1) % (m + 1)] = c
+        if i + 1 >= m:
+            v = max(c - ring[(i + 1 - m) % (m + 1)], 0.0) / m
+            if v > best:
+                best = v
+    return c, s4, peak, best
+
+
 def axis_metrics(a, fs, weighting):
     """ISO 2631-1 metrics of one axis.  a: (n,) m/s² (unweighted) at fs Hz.
 
@@ -77,11 +105,15 @@ def axis_metrics(a, fs, weighting):
     ratio above its eq. 3.7 threshold), ``weighting``.
     """
     aw, fs_w = weight(a, fs, weighting)
+    problem = _length_problem(len(aw), fs_w)
+    if problem:
+        raise InputError(problem)
     t = len(aw) / fs_w
-    rms = weighted_rms(aw)
-    mtvv = float(running_rms(aw, fs_w).max())
-    vdv = vibration_dose_value(aw, fs_w)
-    cf = crest_factor(aw)
+    s2, s4, peak, ms_max = _weighted_sums(aw, int(round(TAU_S * fs_w)))
+    rms = math.sqrt(s2 / len(aw))
+    mtvv = math.sqrt(ms_max)
+    vdv = (s4 / fs_w) ** 0.25
+    cf = peak / rms if rms > 0 else float("nan")
     r1 = mtvv / rms if rms > 0 else float("nan")
     r2 = vdv / (rms * t ** 0.25) if rms > 0 else float("nan")
     return {"weighting": weighting, "aw": rms, "crest_factor": cf, "mtvv": mtvv, "vdv": vdv,

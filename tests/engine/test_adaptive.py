@@ -174,6 +174,42 @@ def test_resample_is_the_not_a_knot_spline_and_keeps_kinks():
     assert np.max(np.abs(one[:, 0] - np.abs(grid - 0.5))) > 1e-3
 
 
+def test_spline_columns_and_rows_are_scipys_spline():
+    """A :class:`Spline`'s columns (a range, the grid cut short) and its rows at some grid
+    samples are scipy's not-a-knot ``CubicSpline`` there (an independent implementation)."""
+    from scipy.interpolate import CubicSpline
+
+    rng = np.random.default_rng(8)
+    t = np.concatenate([[0.0], np.cumsum(rng.uniform(1e-4, 8e-3, 300))])
+    y = rng.normal(size=(t.size, 6))
+    sp = adaptive.Spline(t, y, 2e-4)
+    grid = np.arange(sp.n) * 2e-4
+    ref = CubicSpline(t, y, axis=0)(grid)
+    cols = sp.columns(2, 5, n=sp.n - 7)
+    assert cols.shape == (sp.n - 7, 3) and np.max(np.abs(cols - ref[:-7, 2:5])) < 1e-12 * np.max(np.abs(ref))
+    idx = np.array([0, 17, sp.n // 2, sp.n - 1])
+    assert np.max(np.abs(sp.rows(4, 6, idx) - ref[idx, 4:6])) < 1e-12 * np.max(np.abs(ref))
+
+
+def test_adaptive_result_fields_read_lazily_are_the_spline():
+    """An adaptive run's fields that are evaluated on first read (seat_rel_pos … qpos) are the
+    same arrays as its spline evaluated whole, and kept once read."""
+    import sms_mj
+    from sms_mj.engine.simulate import LAZY_FIELDS
+
+    seat = sms_mj.load_model("seatA-gas", setting_pct=100, occupant_kg=70)
+    res = sms_mj.simulate(seat, sms_mj.half_sine(peak_g=5, duration_ms=100), duration=0.4)
+    assert res.stepping == "adaptive" and all(callable(res.__dict__[f"_lazy_{f}"]) for f in LAZY_FIELDS if f != "angle")
+    pos = res.seat_rel_pos
+    assert res.seat_rel_pos is pos and pos.shape == (res.t.size, 3)
+    assert res.rates.shape == res.lengths.shape and res.qpos.shape[0] == res.t.size
+    # the absolute acceleration from the lazily read relative signals and the deck
+    from sms_mj.engine.physics import absolute_acceleration
+
+    acc = absolute_acceleration(res.deck, res.seat_rel_pos, res.seat_rel_vel, res.seat_rel_acc)
+    assert np.max(np.abs(acc - res.seat_acc)) < 1e-6 * np.max(np.abs(res.seat_acc))
+
+
 def test_rest_before_the_deck_moves_is_not_stepped(monkeypatch):
     """From the static equilibrium the seat does not move until the deck does (here a free
     fall at 0.3 s): those large steps are not taken and their samples are the rest state;

@@ -108,3 +108,29 @@ def test_axis_mtvv_against_a_running_rms_written_here():
     n = int(round(fs_w))
     ref = max(math.sqrt(float(np.mean(aw[i - n:i] ** 2))) for i in range(n, aw.size + 1))
     assert m["mtvv"] == pytest.approx(ref, rel=2e-3)
+
+
+@pytest.mark.parametrize("shape", ["noise", "shocks"])
+def test_axis_metrics_one_pass_against_numpy(shape):
+    """axis_metrics' one-pass sums (a_w, MTVV, VDV, crest factor) against each formula written
+    here in numpy on the same weighted signal, to rounding: Gaussian noise, and sparse shocks
+    between stretches of zeros (a sweep's seat record)."""
+    from sms_mj.injury.iso2631_1 import axis_metrics
+    from sms_mj.injury.weighting import weight
+
+    fs, rng = 1000.0, np.random.default_rng(5)
+    if shape == "noise":
+        a = rng.normal(0.0, 2.0, 30000)
+    else:
+        a = np.zeros(40000)
+        for k in rng.integers(1000, 39000, 12):
+            a[k:k + 80] += rng.uniform(5, 40) * np.sin(np.pi * np.arange(80) / 80)
+    m = axis_metrics(a, fs, "Wk")
+    aw, fs_w = weight(a, fs, "Wk")
+    n = int(round(fs_w))
+    rms = math.sqrt(float(np.mean(aw ** 2)))
+    window = np.convolve(aw ** 2, np.ones(n), mode="valid") / n  # every 1 s mean square
+    assert m["aw"] == pytest.approx(rms, rel=1e-12)
+    assert m["mtvv"] == pytest.approx(math.sqrt(float(window.max())), rel=1e-9)
+    assert m["vdv"] == pytest.approx(float(np.sum(aw ** 4) / fs_w) ** 0.25, rel=1e-12)
+    assert m["crest_factor"] == pytest.approx(float(np.abs(aw).max()) / rms, rel=1e-12)
