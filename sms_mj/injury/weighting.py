@@ -148,8 +148,36 @@ def weight(x, fs, name):
     """
     up, fs_w = working_rate(name, fs)
     if up > 1:
-        x = signal.resample_poly(np.asarray(x, dtype=float), up, 1)
+        x = upsample(np.asarray(x, dtype=float), up)
     return sosfilt(weighting_sos(name, fs_w), x), fs_w
+
+
+@functools.lru_cache(maxsize=8)
+def _upsampling_fir(up):
+    # scipy.signal.resample_poly's default filter for (up, 1): firwin of 2·10·up + 1 taps,
+    # cut-off 1/up of Nyquist, Kaiser window β = 5 (resample_poly multiplies it by up)
+    return signal.firwin(2 * 10 * up + 1, 1.0 / up, window=("kaiser", 5.0))
+
+
+def upsample(x, up):
+    """``x`` (n,) at an integer factor ``up`` higher rate: (n·up,), scipy's
+    ``resample_poly(x, up, 1)`` with its default filter (zero padding at the ends).
+
+    Only the stretches of ``x`` that are not long runs of zeros are filtered (each with the
+    zeros around it that the filter reaches), and the rest is zero: an FIR filter of zeros is
+    zero, so the numbers are those of filtering ``x`` whole (a sweep's seat record is zero
+    between its impact windows)."""
+    fir = _upsampling_fir(up)
+    reach = -(-fir.size // (2 * up)) + 2  # input samples on each side an output sample draws on, and a margin
+    nz = np.flatnonzero(x)
+    out = np.zeros(up * x.size)
+    if not nz.size:
+        return out
+    gap = np.flatnonzero(np.diff(nz) > 2 * reach)
+    for a, b in zip(np.r_[nz[0], nz[gap + 1]], np.r_[nz[gap] + 1, nz[-1] + 1]):
+        a, b = max(a - reach, 0), min(b + reach, x.size)
+        out[up * a:up * b] = signal.resample_poly(x[a:b], up, 1, window=fir)
+    return out
 
 
 def _params(name):

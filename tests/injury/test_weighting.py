@@ -111,3 +111,24 @@ def test_wb_pass_band():
     f = np.logspace(0, 2, 400)
     g = weighting.analogue_response("Wb", f)
     assert 6 < f[np.argmax(g)] < 16 and g.max() == pytest.approx(1.03, abs=0.03)
+
+
+@pytest.mark.parametrize("up", [2, 3])
+def test_upsample_is_resample_poly_on_sparse_records(up):
+    """upsample, which filters only the stretches that are not long runs of zeros, against
+    scipy's resample_poly(x, up, 1) of the whole record (an independent implementation), bit
+    for bit: shocks at the very ends, shocks closer and farther apart than the filter
+    reaches, a record of noise, and one of zeros."""
+    from scipy import signal
+
+    from sms_mj.injury.weighting import upsample
+
+    rng = np.random.default_rng(up)
+    records = [rng.normal(size=500), np.zeros(300)]
+    for _ in range(30):
+        x = np.zeros(int(rng.integers(100, 5000)))
+        for k in [0, x.size - 5, *rng.integers(0, x.size, 6)]:
+            x[k:k + int(rng.integers(1, 40))] = rng.normal()
+        records.append(x)
+    for x in records:
+        assert np.array_equal(upsample(x, up), signal.resample_poly(x, up, 1))
