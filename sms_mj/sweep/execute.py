@@ -83,9 +83,10 @@ def execute(spec, out, todo, executor, *, in_flight, progress=None):
     """Run ``todo`` (runs of ``spec``) on ``executor`` with at most ``in_flight`` at once;
     ``progress(impacts)`` is called as each run finishes.  Returns the impacts simulated."""
     pending, queue, n_imp = set(), list(todo), 0
+    task_spec = {k: v for k, v in spec.items() if k != "runs"}  # each task carries its own run
     while queue or pending:
         while queue and len(pending) < in_flight:
-            pending.add(executor.submit(_worker, spec, queue.pop(0), str(out)))
+            pending.add(executor.submit(_worker, task_spec, queue.pop(0), str(out)))
         finished, pending = wait(pending, return_when=FIRST_COMPLETED)
         for f in finished:
             _, n, _ = f.result()

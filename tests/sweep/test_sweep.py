@@ -92,6 +92,29 @@ def test_runs_of_one_model_in_one_process_equal_fresh_ones():
     assert got == [want, want]
 
 
+def test_each_task_carries_its_own_run_not_the_sweeps_list(tmp_path):
+    """A task sent to a worker holds the spec without ``runs`` (which would make the bytes
+    sent grow with the square of the runs) and its one run; the rows equal run_sweep's."""
+    from sms_mj.sweep.execute import SerialExecutor, execute
+
+    spec = sweep.parse(__import__("tomllib").loads(SWEEP.format(dur=15.0, rep=2)), "t")
+    sent = []
+
+    class Recording(SerialExecutor):
+        def submit(self, fn, /, *args, **kwargs):
+            sent.append(args)
+            return super().submit(fn, *args, **kwargs)
+
+    n = execute(spec, tmp_path / "a", spec["runs"], Recording(), in_flight=1)
+    assert [a[1] for a in sent] == spec["runs"] and all("runs" not in a[0] for a in sent)
+    assert n > 0
+    s = sweep.run_sweep(spec, tmp_path / "b", workers=1, progress=False)
+    from sms_mj.sweep.results import gather
+
+    gather(spec, tmp_path / "a", 0.0, len(spec["runs"]), n)
+    assert s["impacts"] == n and tables(tmp_path / "a")[0].equals(tables(tmp_path / "b")[0])
+
+
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     f = write(tmp_path, dur=15.0, rep=3)  # 6 runs
     out = tmp_path / "o"
