@@ -34,7 +34,9 @@ How it works
   ``bottoming_spring.force_kernel`` with the cache of the unmutated run).  Each mutant's cache
   is therefore the baseline's warm cache without the mutated module's entries, or empty for
   ``_common.py``; every mutant is compiled from its mutated source, in the Python path and in
-  the native ``mjcb_passive`` callback (a ``cfunc``, never cached) alike.
+  the native ``mjcb_passive`` callback alike (a ``cfunc`` cached under a salt of the element
+  and deck sources, ``sms_mj._jit.salt``, so a mutant of those gets its own entry, and a
+  mutant of ``native.py`` loses the file's entries).
 * killed: the tests fail (rc 1), error (rc 2, 3, 4) or run past ``--timeout`` s; survived:
   they pass.  The unmutated copy must pass first (the baseline), else the module is skipped.
 

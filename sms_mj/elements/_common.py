@@ -73,9 +73,9 @@ def _make_loop(kernel, nargs, n_arrays=None):
         f"    for i in range(out.size):\n"
         f"        out[i] = kernel({items})\n"
     )
-    ns = {"kernel": kernel}
-    exec(src, ns)  # noqa: S102 - generated loop over a fixed argument count
-    loop = njit(ns["loop"])
+    from sms_mj._jit import generated
+
+    loop = generated("loop", src, {"kernel": kernel})
     _LOOPS[key] = loop
     return loop
 

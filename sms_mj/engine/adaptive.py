@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 from numba import njit
 
+from sms_mj._jit import generated
 from sms_mj.engine import timestep as _timestep
 
 LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
@@ -59,9 +60,7 @@ def _stiffness_loop(kernel, nparams):
                f"    for i in range(out.size):\n"
                f"        e = eps * max(1.0, abs(L[i]))\n"
                f"        out[i] = abs(kernel(L[i] + e, V[i], {ps}) - kernel(L[i] - e, V[i], {ps})) / (2.0 * e)\n")
-        ns = {"kernel": kernel}
-        exec(src, ns)  # noqa: S102 - generated loop over a fixed parameter count
-        _LOOPS[key] = njit(ns["loop"])
+        _LOOPS[key] = generated("loop", src, {"kernel": kernel})
     return _LOOPS[key]
 
 
@@ -109,9 +108,8 @@ def _allow_kernel(kernel, zone_kernel, nparams):
                "    if crossed or s < h_small:\n"
                "        s = h_small\n"
                "    return s\n")
-        ns = {"kernel": kernel, "zone": zone_kernel, "math": math}
-        exec(src, ns)  # noqa: S102 - generated function over a fixed parameter count
-        _ALLOW[key] = njit(ns["allow"])
+        ns = {"kernel": kernel, "math": math, **({"zone": zone_kernel} if zone else {})}
+        _ALLOW[key] = generated("allow", src, ns)
     return _ALLOW[key]
 
 
@@ -149,9 +147,7 @@ def _scan_kernel(allows, nparams):
                "                return i, s, 0.0\n"
                + calls("n - 1", "top_new", "top_new", "    ")
                + "    return -1, top, s\n")
-        ns = {f"allow{k}": f for k, f in enumerate(allows)}
-        exec(src, ns)  # noqa: S102 - generated scan over a fixed set of springs
-        _SCANS[key] = njit(ns["scan"])
+        _SCANS[key] = generated("scan", src, {f"allow{k}": f for k, f in enumerate(allows)})
     return _SCANS[key]
 
 

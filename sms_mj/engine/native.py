@@ -29,6 +29,7 @@ from numba import carray, cfunc, njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from sms_mj import _jit
 from sms_mj.engine import deck as _deck
 from sms_mj.elements import bottoming_spring, damper, gas_spring, legacy_bottoming, linear_spring
 
@@ -298,9 +299,20 @@ def passive(m, d):
         _apply_deck(m, d, num)
 
 
-@cfunc(types.void(types.voidptr, types.voidptr))
-def _callback(m, d):
-    passive(_addr(m), _addr(d))
+def _make_callback(salt):
+    """The ``cfunc``, cached by numba between processes under a key that holds ``salt`` (a
+    closure cell): the struct offsets measured here and the sources it compiles in
+    (:func:`sms_mj._jit.salt`), so that a layout or law change compiles it afresh."""
+
+    @cfunc(types.void(types.voidptr, types.voidptr), cache=True)
+    def _callback(m, d):
+        if salt != 0:  # always: a salt is odd; the test ties the cell to the compiled code
+            passive(_addr(m), _addr(d))
+
+    return _callback
+
+
+_callback = _make_callback(_jit.salt(tuple(sorted(OFFSETS.items()))))
 
 
 _INSTALLED = False
