@@ -6,7 +6,7 @@ In this process, into fresh directories: the reference and the adaptive path on 
 run by run in turn (reference, adaptive, then the next run: the machine's speed drifts over
 tens of seconds, and taking the two paths in turn puts each run's pair in the same
 stretch), then the default sweep itself (600 s per run) with the adaptive path
-(``run_sweep``) on one worker and on all cores in turn, three times: the parallel efficiency
+(``run_sweep``) on one worker and on all cores in turn, five times: the parallel efficiency
 is the median pair's (the one-worker wall clock over n times the n-worker one, each pair
 within a few seconds, so that the machine's drift does not enter it; single 300 s sweeps
 of about 1.5 s on two workers read 0.68–0.95).  Each fresh worker's first run pays about
@@ -35,7 +35,7 @@ from pathlib import Path
 
 from sms_mj import sweep
 
-PAIRS = 3  # (one worker, all workers) sweeps taken in turn for the parallel efficiency
+PAIRS = 5  # (one worker, all workers) sweeps taken in turn for the parallel efficiency
 EFF_DURATION_S = 600.0  # s of sea per run there: the default sweep's own
 
 
