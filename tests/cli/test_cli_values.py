@@ -40,16 +40,17 @@ def _metrics_json(p, capsys):
 
 def _dri_history(t, a, neg, pos):
     """DRI_k(t) of the (possibly sign-dependent) model by DOP853 on the linearly interpolated
-    record, from the first sample where the input is non-zero (before it the model is at rest)."""
+    record, from the first sample where the input is non-zero (before it the model is at rest),
+    read at the record's samples from the solver's dense output."""
     i0 = int(np.argmax(np.abs(a) > 0))
     t0 = t[i0 - 1] if i0 > 0 else t[0]
 
     def u(s):
         return float(np.interp(s + t0, t, a))
 
-    tr, xr = _piecewise_reference(u, float(t[-1] - t0), neg, pos)
-    order = np.argsort(tr, kind="stable")
-    x = np.interp(t - t0, tr[order], xr[order], left=0.0)
+    s = t - t0
+    tr, xr = _piecewise_reference(u, float(s[-1]), neg, pos, t_eval=s[s >= 0])
+    x = np.interp(s, tr, xr, left=0.0)  # at the samples themselves: no interpolation
     w = np.where(x >= 0, 2 * math.pi * pos[0], 2 * math.pi * neg[0])
     return w * w * x / G
 
@@ -69,7 +70,8 @@ def test_metrics_json_irc_and_cdrr_values(record_and_metrics, capsys):
     of a record whose x channel changes sign, against DOP853 with events on the same samples.
     The reference runs over the first 3.9 s (the largest impact, 6 g at 1 s, and its ringing):
     the record's maxima must lie there.  Both integrate the same linearly interpolated samples:
-    measured 2e-9; 1e-6 demanded."""
+    measured 1.6e-10 with the reference read from its dense output at the samples (scipy
+    1.17.1; a straight line between its steps was off by 1.1e-5 there); 1e-6 demanded."""
     m = _metrics_json(record_and_metrics, capsys)
     d = np.loadtxt(record_and_metrics, delimiter=",", skiprows=1)
     d = d[d[:, 0] <= 3.9]

@@ -113,8 +113,11 @@ def test_dri_probability_table_3_2():
     assert dri.dri_injury_probability(10.0) is None and dri.dri_injury_probability(25.0) is None
 
 
-def _piecewise_reference(u, t_end, neg, pos):
-    """δ of the sign-switching model (table 3.4) by DOP853 restarted where δ crosses 0."""
+def _piecewise_reference(u, t_end, neg, pos, t_eval=None):
+    """δ of the sign-switching model (table 3.4) by DOP853 restarted where δ crosses 0: at the
+    solver's steps, or with ``t_eval`` (sorted times in [0, t_end]) at those times from each
+    segment's dense output (the solver's own interpolant, not a straight line between its
+    steps, which at 1 ms steps is off by about (ωh)²/8 near a peak)."""
     (fn, zn), (fp, zp) = neg, pos
     t0, y0 = 0.0, [0.0, 0.0]
     regime = 1 if u(1e-9) >= 0 else -1
@@ -129,9 +132,15 @@ def _piecewise_reference(u, t_end, neg, pos):
         ev.terminal = True
         ev.direction = -regime  # leave the current side only
         sol = solve_ivp(lambda t, y: [y[1], u(t) - 2 * z * w * y[1] - w * w * y[0]], (t0, t_end), y0,
-                        method="DOP853", rtol=1e-11, atol=1e-14, events=ev, max_step=1e-3)
-        ts.append(sol.t)
-        xs.append(sol.y[0])
+                        method="DOP853", rtol=1e-11, atol=1e-14, events=ev, max_step=1e-3,
+                        dense_output=t_eval is not None)
+        if t_eval is None:
+            ts.append(sol.t)
+            xs.append(sol.y[0])
+        else:  # this segment's times: from its start to its end (included for the last one)
+            te = t_eval[(t_eval >= t0) & ((t_eval < sol.t[-1]) | (sol.status != 1))]
+            ts.append(te)
+            xs.append(sol.sol(te)[0] if te.size else te)
         if sol.status != 1:
             break
         t0 = sol.t_events[0][0]
