@@ -6,10 +6,11 @@ In this process, into fresh directories: the reference and the adaptive path on 
 run by run in turn (reference, adaptive, then the next run: the machine's speed drifts over
 tens of seconds, and taking the two paths in turn puts each run's pair in the same
 stretch), then the default sweep itself (600 s per run) with the adaptive path
-(``run_sweep``) on one worker and on all cores in turn, five times: the parallel efficiency
-is the median pair's (the one-worker wall clock over n times the n-worker one, each pair
-within a few seconds, so that the machine's drift does not enter it; single 300 s sweeps
-of about 1.5 s on two workers read 0.68–0.95).  Each fresh worker's first run pays about
+(``run_sweep``) on one worker and on all cores in turn, the sequence 1, n, 1, n, …, 1 with
+five sweeps on n workers: the parallel efficiency is the median of the five (the mean wall
+clock of the one-worker sweeps just before and after, over n times the n-worker one, so
+that a drift of the machine's speed over those seconds cancels to first order; single
+pairs on this shared machine read 0.75–1.25 within one bench run).  Each fresh worker's first run pays about
 0.15 s for its copy-on-write page faults (13 000 pages of the forked process, measured),
 a share of a short sweep that a long one does not have.  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
@@ -21,7 +22,7 @@ CPU time (a core-second is a second of CPU; on this shared virtual machine both 
 reference path read 37.8–44.9 s of CPU over three runs of this bench taken one path after
 the other).
 Last line: impacts_per_core_s (adaptive, one worker, per CPU second), parallel_efficiency
-(adaptive, wall clock: impacts/s on N workers over N × one worker's, the median pair),
+(adaptive, wall clock: impacts/s on N workers over N × one worker's, the median of five),
 speedup_vs_reference (one worker each, CPU seconds), and the worst per-impact differences.
 """
 from __future__ import annotations
@@ -78,11 +79,16 @@ def main():
         one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
         ref, ada = one["reference"], one["adaptive"]
         # parallel efficiency: the adaptive sweep on one worker and on all n, in turn, PAIRS times
-        pairs, full = [], spec(EFF_DURATION_S)
-        for k in range(PAIRS):
-            w1, wn = (sweep.run_sweep(full, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
-                                      stepping="adaptive")["wall_s"] for w in (1, n))
-            pairs.append((w1, wn))
+        full = spec(EFF_DURATION_S)
+
+        def wall(k, w):
+            return sweep.run_sweep(full, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
+                                   stepping="adaptive")["wall_s"]
+        ones, alls = [wall(0, 1)], []
+        for k in range(PAIRS):  # 1, n, 1, n, …, 1: each n-worker sweep between two one-worker ones
+            alls.append(wall(k, n))
+            ones.append(wall(k + 1, 1))
+        pairs = [(0.5 * (ones[k] + ones[k + 1]), alls[k]) for k in range(PAIRS)]
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
     worst_pk = worst_len = 0.0
@@ -105,7 +111,8 @@ def main():
           f"{ref['wall_s']:.2f} s of wall clock ({c_ref:.2f} impacts per core-second), adaptive {ada['cpu_s']:.2f} s of "
           f"CPU, {ada['wall_s']:.2f} s of wall clock ({c_ada:.2f}); speedup {c_ada / c_ref:.2f} by CPU time, "
           f"{w_ada / w_ref:.2f} by wall clock")
-    print(f"the default sweep ({EFF_DURATION_S:g} s per run), adaptive on 1 and {n} workers, in turn: " + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in pairs)
+    print(f"the default sweep ({EFF_DURATION_S:g} s per run), adaptive on 1 and {n} workers, in turn: "
+          + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in zip(ones, alls)) + f", {ones[-1]:.2f} s"
           + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
