@@ -13,8 +13,16 @@ module closes both:
 * A cached function that calls kernels from other files is loaded stale when only those
   files change (measured: ``docs/validation.md``, "numba caches").  :func:`salt` hashes the
   sources of the element laws and the deck (what the compiled callers reach) with the
-  MuJoCo and numba versions; a caller that holds it in a closure cell gets a new cache entry
-  whenever any of them changes.
+  MuJoCo and numba versions; a caller that holds it in a closure cell (the native callback)
+  or in its file's name (generated code) gets a new cache entry whenever any of them
+  changes.
+
+Not closed: when such a caller is compiled anew, numba links in each kernel from that
+kernel's own cache, which is keyed on the kernel's file alone; a kernel that inlines a
+helper from ``elements/_common.py`` is therefore still loaded stale after an edit of only
+that helper, until its cache is deleted (``docs/validation.md``; ``tools/mutate.py`` gives
+such mutants an empty cache).  Generated files pile up, one set per salt; the folder may be
+deleted at any time.
 
 Where the cache folder cannot be written, :func:`generated` compiles the source in memory,
 as before.
@@ -24,6 +32,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import importlib.util
+import inspect
 import os
 import sys
 import tempfile
@@ -64,14 +73,20 @@ def cache_dir() -> Path:
 
 
 def _identity(value) -> str:
-    """What a global given to generated code is: a compiled function's module and name (a
-    generated one's file), a module's name."""
+    """What a global given to generated code is: a module's name; a compiled function's module,
+    name and the hash of its source text (so that a function redefined under the same name,
+    a module reloaded after an edit, is another identity; a generated function's module name
+    holds the hash of its own text)."""
     if isinstance(value, types.ModuleType):
         return f"module {value.__name__}"
     py = getattr(value, "py_func", None)
-    if py is not None:
-        return f"function {py.__module__}.{py.__qualname__}"
-    raise TypeError(f"generated code takes compiled functions and modules as globals, not {type(value).__name__}")
+    if py is None:
+        raise TypeError(f"generated code takes compiled functions and modules as globals, not {type(value).__name__}")
+    try:
+        text = inspect.getsource(py)
+    except (OSError, TypeError):  # no source file: its module name must then be unique
+        text = ""
+    return f"function {py.__module__}.{py.__qualname__} {hashlib.sha256(text.encode()).hexdigest()[:12]}"
 
 
 def generated(name: str, src: str, namespace: dict):
@@ -89,7 +104,7 @@ def generated(name: str, src: str, namespace: dict):
         folder = None
     path = None if folder is None else _written(folder / f"{modname}.py", text)
     if path is None:  # no writable cache folder: compiled in memory, in this process only
-        ns = dict(namespace)
+        ns = {**namespace, "__name__": modname}  # its identity, should generated code call it
         exec(compile(src, f"<generated {name}>", "exec"), ns)  # noqa: S102 - generated source
         return njit(ns[name])
     spec = importlib.util.spec_from_file_location(modname, path)
@@ -114,6 +129,7 @@ def _written(path: Path, text: str) -> Path | None:
     try:
         with os.fdopen(fd, "w") as f:
             f.write(text)
+        os.chmod(tmp, 0o644)  # mkstemp's 0600 would hide it from the others of a shared folder
         os.replace(tmp, path)
         return path
     except OSError:

@@ -15,23 +15,30 @@ SRC = ("def loop(out, L, V, a, b):\n"
        "        out[i] = kernel(L[i], V[i], a, b)\n")
 
 
-def _other_kernel():
+def _other_kernel(scale=1.0):
     """A compiled two-parameter function under another law's name (any compiled function
-    with a ``py_func`` is an identity)."""
+    with a ``py_func`` is an identity); ``scale`` ≠ 1 gives another body under that name."""
     from numba import njit
 
     from sms_mj.elements import legacy_bottoming
 
-    @njit
-    def kernel_b(L, V, c, d):
-        return c * V + d * L
+    if scale == 1.0:
+        @njit
+        def kernel_b(L, V, c, d):
+            return c * V + d * L
+    else:
+        @njit
+        def kernel_b(L, V, c, d):
+            return 2.0 * (c * V + d * L)
 
     kernel_b.py_func.__module__ = legacy_bottoming.__name__
     return kernel_b
 
 
-def test_same_text_with_other_globals_is_another_function():
-    """One loop's text over two kernels: two functions, each the loop of its own kernel."""
+def test_same_text_with_other_globals_is_another_function(tmp_path, monkeypatch):
+    """One loop's text over two kernels: two functions, each the loop of its own kernel; and
+    a kernel redefined under the same name (a module reloaded after an edit) is another."""
+    monkeypatch.setattr(_jit, "cache_dir", lambda: tmp_path)
     L, V = np.linspace(0.1, 0.3, 5), np.full(5, 0.2)
     other = _other_kernel()
     outs = []
@@ -44,6 +51,22 @@ def test_same_text_with_other_globals_is_another_function():
     assert not np.array_equal(outs[0], outs[1])
     assert _jit.generated("loop", SRC, {"kernel": linear_spring.force_kernel}) is not \
         _jit.generated("loop", SRC, {"kernel": other})
+    edited = _other_kernel(scale=2.0)  # the same module and name, another body
+    f = _jit.generated("loop", SRC, {"kernel": edited})
+    out = np.empty(5)
+    f(out, L, V, 3.0, 0.5)
+    assert np.array_equal(out, 2.0 * outs[1])
+    assert len(list(tmp_path.glob("*.py"))) == 3
+
+
+def test_the_callback_is_keyed_on_the_struct_offsets():
+    """The native callback's closure cell (part of numba's cache key) is the salt of the
+    measured struct offsets, so that another MuJoCo layout compiles it afresh."""
+    from sms_mj.engine import native
+
+    cell = native._callback._pyfunc.__closure__[0].cell_contents
+    assert cell == _jit.salt(tuple(sorted(native.OFFSETS.items())))
+    assert cell != _jit.salt(tuple(sorted({**native.OFFSETS, "d_time": native.OFFSETS["d_time"] + 8}.items())))
 
 
 def test_salt_follows_every_salted_source_and_the_extra(tmp_path, monkeypatch):

@@ -77,7 +77,8 @@ def _weighted_sums(aw, m):
     """One pass over the weighted record aw (n,) m/s²: (Σ a², Σ a⁴, max |a|, the largest
     mean square over m consecutive samples).  The sums run in order, so that the running
     mean square is :func:`running_rms`'s own arithmetic (the difference of the cumulative
-    sum of squares m samples apart), its largest value squared."""
+    sum of squares m samples apart), its largest value squared.  A NaN sample makes all four
+    NaN (the comparisons alone would skip it)."""
     n = aw.size
     ring = np.zeros(m + 1)  # the cumulative sums c_{i−m} … c_i, c_0 = 0
     c = s4 = peak = 0.0
@@ -94,6 +95,8 @@ def _weighted_sums(aw, m):
             v = max(c - ring[(i + 1 - m) % (m + 1)], 0.0) / m
             if v > best:
                 best = v
+    if c != c:  # a NaN in the record: its peak and largest mean square are NaN, as numpy's
+        peak = best = c
     return c, s4, peak, best
 
 

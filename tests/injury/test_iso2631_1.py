@@ -134,3 +134,14 @@ def test_axis_metrics_one_pass_against_numpy(shape):
     assert m["mtvv"] == pytest.approx(math.sqrt(float(window.max())), rel=1e-9)
     assert m["vdv"] == pytest.approx(float(np.sum(aw ** 4) / fs_w) ** 0.25, rel=1e-12)
     assert m["crest_factor"] == pytest.approx(float(np.abs(aw).max()) / rms, rel=1e-12)
+
+
+def test_axis_metrics_of_a_record_with_a_nan_are_nan():
+    """A NaN sample gives NaN metrics, as each formula in numpy does, not the largest of the
+    finite windows."""
+    from sms_mj.injury.iso2631_1 import axis_metrics
+
+    a = np.random.default_rng(2).normal(0.0, 2.0, 12000)
+    a[7000] = np.nan
+    m = axis_metrics(a, 1000.0, "Wk")
+    assert all(math.isnan(m[k]) for k in ("aw", "mtvv", "vdv", "crest_factor"))
