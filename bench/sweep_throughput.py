@@ -10,7 +10,11 @@ stretch), then the default sweep itself (600 s per run) with the adaptive path
 five sweeps on n workers: the parallel efficiency is the median of the five (the mean wall
 clock of the one-worker sweeps just before and after, over n times the n-worker one, so
 that a drift of the machine's speed over those seconds cancels to first order; single
-pairs on this shared machine read 0.75–1.25 within one bench run).  Each fresh worker's first run pays about
+pairs on this shared machine read 0.75–1.25 within one bench run).  Then a control, six
+pure-Python loops of about 0.5 s that share nothing, in this process and on a pool of n
+processes, interleaved the same way: the efficiency this machine itself gives n processes at
+that time (on this shared two-core virtual machine it read 0.68–0.91 while the sweep read
+0.71–0.92), printed on the line before the last.  Each fresh worker's first run pays about
 0.15 s for its copy-on-write page faults (13 000 pages of the forked process, measured),
 a share of a short sweep that a long one does not have.  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
@@ -68,6 +72,42 @@ def one_worker(s, outs):
     return tally
 
 
+def _busy(n):
+    """A pure-Python loop of n steps: CPU work that shares nothing between processes."""
+    s = 0
+    for i in range(n):
+        s += i * i
+    return s
+
+
+def interleaved(timed, n):
+    """Parallel efficiencies of ``timed(w)`` (wall clock s of the same work on w workers) by
+    the sequence 1, n, 1, …, 1 with PAIRS n-worker runs: each n-worker run against the mean of
+    the one-worker runs on either side, sorted; and the walls (ones, alls)."""
+    ones, alls = [timed(1)], []
+    for _ in range(PAIRS):
+        alls.append(timed(n))
+        ones.append(timed(1))
+    return sorted(0.5 * (ones[k] + ones[k + 1]) / (n * alls[k]) for k in range(PAIRS)), ones, alls
+
+
+def control(n, tasks=6, steps=4_000_000):
+    """The machine's own parallel efficiency: ``tasks`` pure-Python loops (about 0.5 s each)
+    in this process and on a fresh pool of n processes, interleaved as the sweeps are."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    def timed(w):
+        t0 = time.perf_counter()
+        if w == 1:
+            for _ in range(tasks):
+                _busy(steps)
+        else:
+            with ProcessPoolExecutor(w) as ex:
+                list(ex.map(_busy, [steps] * tasks))
+        return time.perf_counter() - t0
+    return interleaved(timed, n)[0]
+
+
 def main():
     import pyarrow.parquet as pq
 
@@ -78,17 +118,14 @@ def main():
             sweep.run_one({**s, "stepping": mode}, s["runs"][0])
         one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
         ref, ada = one["reference"], one["adaptive"]
-        # parallel efficiency: the adaptive sweep on one worker and on all n, in turn, PAIRS times
-        full = spec(EFF_DURATION_S)
+        # parallel efficiency: the adaptive sweep on one worker and on all n, in turn
+        full, count = spec(EFF_DURATION_S), iter(range(10 ** 6))
 
-        def wall(k, w):
-            return sweep.run_sweep(full, Path(d) / f"eff{k}-{w}", workers=w, progress=False,
+        def wall(w):
+            return sweep.run_sweep(full, Path(d) / f"eff{next(count)}-{w}", workers=w, progress=False,
                                    stepping="adaptive")["wall_s"]
-        ones, alls = [wall(0, 1)], []
-        for k in range(PAIRS):  # 1, n, 1, n, …, 1: each n-worker sweep between two one-worker ones
-            alls.append(wall(k, n))
-            ones.append(wall(k + 1, 1))
-        pairs = [(0.5 * (ones[k] + ones[k + 1]), alls[k]) for k in range(PAIRS)]
+        effs, ones, alls = interleaved(wall, n)
+        ctrl = control(n)
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
     worst_pk = worst_len = 0.0
@@ -103,8 +140,7 @@ def main():
         bottoming_same += a["bottoming_events"] == b["bottoming_events"]
         fails += not (dpk <= max(0.01 * a["seat_peak_g"], 0.05) and dl <= 0.5)
     c_ref, c_ada = ref["impacts"] / ref["cpu_s"], ada["impacts"] / ada["cpu_s"]  # per CPU second
-    effs = sorted(w1 / (n * wn) for w1, wn in pairs)
-    eff = effs[len(effs) // 2]  # the median pair
+    eff, ctrl_eff = effs[len(effs) // 2], ctrl[len(ctrl) // 2]  # the medians
     w_ref, w_ada = ref["impacts"] / ref["wall_s"], ada["impacts"] / ada["wall_s"]
     mem = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
     print(f"{ref['impacts']} impacts in {ref['runs']} runs of 300 s; one worker: reference {ref['cpu_s']:.2f} s of CPU, "
@@ -115,6 +151,9 @@ def main():
           + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in zip(ones, alls)) + f", {ones[-1]:.2f} s"
           + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
+    print(f"control: six pure-Python loops in this process and on {n} processes, interleaved the same way: parallel "
+          f"efficiency {ctrl_eff:.3f} ({', '.join(f'{e:.3f}' for e in ctrl)}, sorted), the ceiling this machine gave "
+          "the sweep meanwhile")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
           f"{bottoming_same} of {len(rows['ref'])}")
     print(f"impacts_per_core_s={c_ada:.2f} parallel_efficiency={eff:.3f} "
