@@ -11,10 +11,11 @@ five sweeps on n workers: the parallel efficiency is the median of the five (the
 clock of the one-worker sweeps just before and after, over n times the n-worker one, so
 that a drift of the machine's speed over those seconds cancels to first order; single
 pairs on this shared machine read 0.75–1.25 within one bench run).  Then a control, six
-pure-Python loops of about 0.5 s that share nothing, in this process and on a pool of n
-processes, interleaved the same way: the efficiency this machine itself gives n processes at
-that time (on this shared two-core virtual machine it read 0.68–0.91 while the sweep read
-0.71–0.92), printed on the line before the last.  Each fresh worker's first run pays about
+pure-Python loops of about 0.5 s that share nothing, and six loops of MuJoCo steps of seat A
+(the sweep's own kind of work), each in this process and on a pool of n processes,
+interleaved the same way: the efficiency this machine itself gives n processes of such work
+at that time (on this shared two-core virtual machine the pure-Python one read 0.68–0.98
+while the sweep read 0.71–0.95), printed on the line before the last.  Each fresh worker's first run pays about
 0.15 s for its copy-on-write page faults (13 000 pages of the forked process, measured),
 a share of a short sweep that a long one does not have.  Per impact
 (matched by run and impact number) the seat peak and the extreme spring length of the two
@@ -91,8 +92,30 @@ def interleaved(timed, n):
     return sorted(0.5 * (ones[k] + ones[k + 1]) / (n * alls[k]) for k in range(PAIRS)), ones, alls
 
 
-def control(n, tasks=6, steps=4_000_000):
-    """The machine's own parallel efficiency: ``tasks`` pure-Python loops (about 0.5 s each)
+_STEPPED = []  # the control's MuJoCo model, built once in this process (workers fork it)
+
+
+def _mujoco_steps(n):
+    """n RK4 steps of seat A gas (100 %, 70 kg) at 0.2 ms through the native callback, from
+    its zero pose: MuJoCo's own work, as in a sweep's stepping, with nothing shared."""
+    import mujoco
+
+    from sms_mj.engine import native
+
+    if not _STEPPED:
+        import sms_mj
+
+        _STEPPED.append(sms_mj.load_model("seatA-gas", setting_pct=100, occupant_kg=70).compile(dt=2e-4))
+    m = _STEPPED[0]
+    native.install()
+    d = mujoco.MjData(m)
+    for _ in range(n):
+        mujoco.mj_step(m, d)
+    return float(d.qpos[0])
+
+
+def control(n, work, size, tasks=6):
+    """The machine's own parallel efficiency for ``work(size)`` (about 0.5 s): ``tasks`` calls
     in this process and on a fresh pool of n processes, interleaved as the sweeps are."""
     from concurrent.futures import ProcessPoolExecutor
 
@@ -100,10 +123,10 @@ def control(n, tasks=6, steps=4_000_000):
         t0 = time.perf_counter()
         if w == 1:
             for _ in range(tasks):
-                _busy(steps)
+                work(size)
         else:
             with ProcessPoolExecutor(w) as ex:
-                list(ex.map(_busy, [steps] * tasks))
+                list(ex.map(work, [size] * tasks))
         return time.perf_counter() - t0
     return interleaved(timed, n)[0]
 
@@ -125,7 +148,9 @@ def main():
             return sweep.run_sweep(full, Path(d) / f"eff{next(count)}-{w}", workers=w, progress=False,
                                    stepping="adaptive")["wall_s"]
         effs, ones, alls = interleaved(wall, n)
-        ctrl = control(n)
+        _mujoco_steps(10)  # the control's model built before the pools fork
+        ctrl = control(n, _busy, 4_000_000)
+        ctrl_mj = control(n, _mujoco_steps, 12_000)
         rows = {m: {(r["run"], r["impact"]): r for r in pq.read_table(Path(d) / m / "impacts.parquet").to_pylist()}
                 for m in ("ref", "ada")}
     worst_pk = worst_len = 0.0
@@ -140,7 +165,7 @@ def main():
         bottoming_same += a["bottoming_events"] == b["bottoming_events"]
         fails += not (dpk <= max(0.01 * a["seat_peak_g"], 0.05) and dl <= 0.5)
     c_ref, c_ada = ref["impacts"] / ref["cpu_s"], ada["impacts"] / ada["cpu_s"]  # per CPU second
-    eff, ctrl_eff = effs[len(effs) // 2], ctrl[len(ctrl) // 2]  # the medians
+    eff, ctrl_eff, mj_eff = (x[len(x) // 2] for x in (effs, ctrl, ctrl_mj))  # the medians
     w_ref, w_ada = ref["impacts"] / ref["wall_s"], ada["impacts"] / ada["wall_s"]
     mem = max(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
     print(f"{ref['impacts']} impacts in {ref['runs']} runs of 300 s; one worker: reference {ref['cpu_s']:.2f} s of CPU, "
@@ -151,9 +176,9 @@ def main():
           + ", ".join(f"{w1:.2f} / {wn:.2f} s" for w1, wn in zip(ones, alls)) + f", {ones[-1]:.2f} s"
           + f" of wall clock (parallel efficiency {', '.join(f'{e:.3f}' for e in effs)}, sorted); "
           f"peak memory {mem / 1024:.0f} MiB")
-    print(f"control: six pure-Python loops in this process and on {n} processes, interleaved the same way: parallel "
-          f"efficiency {ctrl_eff:.3f} ({', '.join(f'{e:.3f}' for e in ctrl)}, sorted), the ceiling this machine gave "
-          "the sweep meanwhile")
+    print(f"controls, in this process and on {n} processes, interleaved the same way: six pure-Python loops, parallel "
+          f"efficiency {ctrl_eff:.3f} ({', '.join(f'{e:.3f}' for e in ctrl)}); six MuJoCo stepping loops of seat A, "
+          f"{mj_eff:.3f} ({', '.join(f'{e:.3f}' for e in ctrl_mj)}), sorted: what this machine gave such work meanwhile")
     print(f"per impact: {fails} of {len(rows['ref'])} outside 1 % / 0.05 g and 0.5 mm; bottoming counts equal on "
           f"{bottoming_same} of {len(rows['ref'])}")
     print(f"impacts_per_core_s={c_ada:.2f} parallel_efficiency={eff:.3f} "
