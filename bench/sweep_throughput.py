@@ -32,6 +32,7 @@ speedup_vs_reference (one worker each, CPU seconds), and the worst per-impact di
 """
 from __future__ import annotations
 
+import itertools
 import os
 import resource
 import tempfile
@@ -142,7 +143,7 @@ def main():
         one = one_worker(s, {"reference": Path(d) / "ref", "adaptive": Path(d) / "ada"})
         ref, ada = one["reference"], one["adaptive"]
         # parallel efficiency: the adaptive sweep on one worker and on all n, in turn
-        full, count = spec(EFF_DURATION_S), iter(range(10 ** 6))
+        full, count = spec(EFF_DURATION_S), itertools.count()
 
         def wall(w):
             return sweep.run_sweep(full, Path(d) / f"eff{next(count)}-{w}", workers=w, progress=False,

@@ -530,8 +530,8 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
     bad = [int(d.warning[wi].number) for wi in _WARNINGS]
     # the adaptive output is a spline through its samples: finite where they are
     if any(bad) or not (finite_raw if h_large is not None else np.all(np.isfinite(sd))):
-        sd = grid.sd if grid.sd is not None else np.zeros((1, m.nsensordata))  # a spline: finite samples
-        k = int(np.argmax(~np.all(np.isfinite(sd), axis=1))) if not np.all(np.isfinite(sd)) else None
+        sd = grid.sd  # None for a spline, which is finite where its samples are
+        k = None if sd is None or np.all(np.isfinite(sd)) else int(np.argmax(~np.all(np.isfinite(sd), axis=1)))
         t_k = None if k is None else (float(t_raw[k]) if h_large is not None and k < t_raw.size else k * h)
         where = f" at t = {t_k:.4g} s" if k is not None else ""
         said = f"; MuJoCo: {messages.last()}" if messages.count() > n_warned else ""
@@ -545,7 +545,7 @@ def simulate(model, deck: DeckExcitation | None = None, *, duration=None, dt=Non
         seat_acc = seat_acc_ada
     else:
         seat_acc = absolute_acceleration(ds, grid.sensor("seat_pos"), grid.sensor("seat_vel"), grid.sensor("seat_acc"))
-    L = np.stack([grid.sensor(f"{e.name}_length")[:, 0] for e in model.elements], axis=1)
+    L = grid.stacked([f"{e.name}_length" for e in model.elements])
     Z = np.stack([np.asarray(e.zone(L[:, i])) for i, e in enumerate(model.elements)], axis=1)
     for i, e in enumerate(model.elements):
         # the end points passed through each other: the length reached (nearly) zero within
