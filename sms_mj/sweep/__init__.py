@@ -47,8 +47,9 @@ from sms_mj.sweep.plots import swept_axes
 from sms_mj.sweep.report import write_report
 from sms_mj.sweep.results import (check_param, gather, pooled_sed, recommend, recommendation_lines, summary_columns,
                                   summary_lines, table)
-from sms_mj.sweep.run import (EXTEND_S, POST_S, PRE_S, ImpactRow, RunOutput, RunRow, _windows, rerun_impact, rerun_worst,
-                              run_one, simulate_run, worst_impacts)
+from sms_mj.sweep.run import (EXTEND_S, POST_S, PRE_S, ImpactRow, PartOutput, RunOutput, RunRow, _windows, finish_run,
+                              rerun_impact, rerun_worst, run_one, run_parts, simulate_part, simulate_run,
+                              worst_impacts)
 from sms_mj.sweep.sources import RecordSource, SeaStateSource, deck_source
 from sms_mj.sweep.spec import DEFAULT_SWEEP, SCHEMA, SEA_KEYS, SEAT_PARAMS, TOP, build_model, load, parse
 
@@ -56,4 +57,5 @@ __all__ = ["SCHEMA", "DEFAULT_SWEEP", "TOP", "SEA_KEYS", "SEAT_PARAMS", "PRE_S",
            "build_model", "run_one", "run_sweep", "rerun_impact", "recommend", "check_param", "table", "deck_source",
            "SeaStateSource", "RecordSource", "execute", "SerialExecutor", "gather", "write_run", "ImpactRow", "RunRow",
            "summary_lines", "pooled_sed", "recommendation_lines", "swept_axes", "summary_columns", "write_report",
-           "recommended_param", "rerun_worst", "worst_impacts", "simulate_run", "RunOutput"]
+           "recommended_param", "rerun_worst", "worst_impacts", "simulate_run", "RunOutput",
+           "run_parts", "simulate_part", "finish_run", "PartOutput"]

@@ -1,10 +1,13 @@
 """Running a sweep's missing runs on any :class:`concurrent.futures.Executor`: in this
 process (workers = 1), a process pool, or a Dask cluster (``client.get_executor()``).
 
-One loop for all three: at most ``2 × workers`` runs are in flight, each run writes its own
-rows (:func:`write_run`), and a run is done when its JSON exists, so a killed sweep restarted
-with the same command runs only the missing ones.  Results do not depend on the executor:
-each run carries its own seed (:mod:`sms_mj.sweep.spec`).
+One loop for all three: a run is simulated in parts (:func:`sms_mj.sweep.run.run_parts`, its
+windows by span of sea) and then finished (its exposure metrics and its files), each a task;
+at most ``2 × workers`` tasks are in flight, and a finish goes before any part of a later
+run.  Each run writes its own rows (:func:`write_run`), and a run is done when its JSON
+exists, so a killed sweep restarted with the same command runs only the missing ones (a
+killed run's parts are simulated again).  Results do not depend on the executor: each run
+carries its own seed (:mod:`sms_mj.sweep.spec`), and its parts share no state.
 """
 from __future__ import annotations
 
@@ -12,13 +15,14 @@ import json
 import os
 import sys
 import time
+from collections import deque
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
 from contextlib import contextmanager
 from pathlib import Path
 
 from sms_mj.io import atomic_write, dumps
 from sms_mj.sweep.results import gather
-from sms_mj.sweep.run import run_one
+from sms_mj.sweep.run import finish_run, run_parts, simulate_part
 
 
 class SerialExecutor(Executor):
@@ -47,10 +51,14 @@ def write_run(out, rows, run_row):
     atomic_write(d / f"{name}.json", lambda p: p.write_text(row))
 
 
-def _worker(spec, run, out):
-    rows, run_row = run_one(spec, run)
-    write_run(out, rows, run_row)
-    return run_row.run, len(rows), run_row.wall_s
+def _part(spec, run, part, parts):
+    return simulate_part(spec, run, part, parts)
+
+
+def _finish(spec, run, parts, out):
+    o = finish_run(spec, run, parts)
+    write_run(out, o.impacts, o.run)
+    return o.run.run, len(o.impacts), o.run.wall_s
 
 
 def done_runs(out):
@@ -80,19 +88,32 @@ def executor_for(*, workers=None, scheduler=None):
 
 
 def execute(spec, out, todo, executor, *, in_flight, progress=None):
-    """Run ``todo`` (runs of ``spec``) on ``executor`` with at most ``in_flight`` at once;
-    ``progress(impacts)`` is called as each run finishes.  Returns the impacts simulated."""
-    pending, queue, n_imp = set(), list(todo), 0
+    """Run ``todo`` (runs of ``spec``) on ``executor``, their parts and then their finishes
+    (module docstring), with at most ``in_flight`` tasks at once; ``progress(impacts)`` is
+    called as each run finishes.  Returns the impacts simulated."""
     task_spec = {k: v for k, v in spec.items() if k != "runs"}  # each task carries its own run
+    queue = deque((run, p, run_parts(spec, run)) for run in todo for p in range(run_parts(spec, run)))
+    pending, got, n_imp = {}, {}, 0
     while queue or pending:
         while queue and len(pending) < in_flight:
-            pending.add(executor.submit(_worker, task_spec, queue.pop(0), str(out)))
-        finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            run, p, n = task = queue.popleft()
+            if p is None:  # all of the run's parts are in: its finish
+                pending[executor.submit(_finish, task_spec, run, got.pop(run["run"]), str(out))] = task
+            else:
+                pending[executor.submit(_part, task_spec, run, p, n)] = task
+        finished, _ = wait(pending, return_when=FIRST_COMPLETED)
         for f in finished:
-            _, n, _ = f.result()
-            n_imp += n
-            if progress is not None:
-                progress(n)
+            run, p, n = pending.pop(f)
+            if p is None:
+                _, n_rows, _ = f.result()
+                n_imp += n_rows
+                if progress is not None:
+                    progress(n_rows)
+                continue
+            parts = got.setdefault(run["run"], [])
+            parts.append(f.result())
+            if len(parts) == n:
+                queue.appendleft((run, None, n))
     return n_imp
 
 

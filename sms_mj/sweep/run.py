@@ -9,6 +9,10 @@ settled flag; per run: ISO 2631-1, ISO 2631-5 and the modified risk on the whole
 (zero between windows, where the deck of a sea state is at rest; a deck record is simulated
 whole, since its deck moves between impacts too).  Seat peaks follow
 :mod:`sms_mj.injury.conventions` (10 Hz), DRI and the exposure metrics the unfiltered seat.
+A run of a synthetic sea is simulated in parts, its windows by span of sea
+(:func:`simulate_part`; each window starts from rest, so the parts share no state), and
+finished from all of them (:func:`finish_run`: the record, its exposure metrics, the run
+row): the same result to the last bit as the run whole, and a pool's unit of work.
 A thread keeps the models of the design points it ran last (:func:`_prepared`: the model,
 its compile and its rest states), so a design point's repeats and sea states build and
 solve them once; a run's results do not depend on what the thread ran before (tested).
@@ -34,6 +38,7 @@ from dataclasses import dataclass, field, fields
 
 ISO5_VALID_PEAK_G = 4.0  # g: ISO 2631-5:2004's lumbar model is validated for seat peaks up to 4 g (thesis 3.3.2)
 PRE_S, POST_S, EXTEND_S = 0.3, 1.5, 1.0  # window before the free fall, after the impact; extension step
+PART_S = 120.0  # s of a synthetic sea per part of a run (run_parts)
 RECORD_HZ = 1000.0  # Hz, the run's seat record for the exposure metrics
 SETTLED_V, SETTLED_L = 0.01, 1e-3  # m/s, m: at rest below this relative speed and within this of the static length
 # sea-state statistics carried into each run row (:meth:`sms_mj.waves.seastate.SeaState.to_dict`)
@@ -147,16 +152,24 @@ def settled(v, L, rest_length) -> bool:
     return bool(float(np.abs(v).max()) < SETTLED_V and abs(float(L) - float(rest_length)) < SETTLED_L)
 
 
-def merge_window(record, fs, t0, tt, seat):
-    """Write one window's seat signal into the run's record, in place.
+def window_samples(n, fs, t0, tt, seat):
+    """The samples one window writes into the run's record: (k0, values), values = the
+    record's samples k0, k0 + 1, … .
 
-    record: (n,) on the grid k/fs, k = 0 … n−1 (s of the sea); t0: the window's start, s;
-    tt: (m,) the window's sample times, s of the sea (tt[0] = t0); seat: (m,) its values.
-    The record's samples k/fs from round(t0·fs) up to the window's last time (and within
-    the record) get the window's signal, linearly interpolated; the others are untouched."""
+    n: the record's length, on the grid k/fs, k = 0 … n−1 (s of the sea); t0: the window's
+    start, s; tt: (m,) the window's sample times, s of the sea (tt[0] = t0); seat: (m,) its
+    values.  The samples k/fs from round(t0·fs) up to the window's last time (and within
+    the record), the window's signal linearly interpolated there."""
     k0 = int(round(t0 * fs))
-    k1 = min(k0 + int((tt[-1] - t0) * fs) + 1, len(record))
-    record[k0:k1] = np.interp(np.arange(k0, k1) / fs, tt, seat)
+    k1 = min(k0 + int((tt[-1] - t0) * fs) + 1, n)
+    return k0, np.interp(np.arange(k0, k1) / fs, tt, seat)
+
+
+def merge_window(record, fs, t0, tt, seat):
+    """Write one window's seat signal into the run's record (n,), in place: the samples of
+    :func:`window_samples`; the others are untouched."""
+    k0, values = window_samples(len(record), fs, t0, tt, seat)
+    record[k0:k0 + len(values)] = values
 
 
 def impact_spans(t0, t_end, times, idx):
@@ -211,20 +224,30 @@ def run_one(spec, run):
 
 
 def simulate_run(spec, run) -> RunOutput:
-    """Simulate one run of sweep ``spec`` (``run``: one of ``spec["runs"]``), window by window.
+    """Simulate one run of sweep ``spec`` (``run``: one of ``spec["runs"]``), window by window:
+    its parts (:func:`simulate_part`) in turn, then :func:`finish_run`.  The same result,
+    to the last bit, as the parts run anywhere and finished together (tested)."""
+    n = run_parts(spec, run)
+    return finish_run(spec, run, [simulate_part(spec, run, p, n) for p in range(n)])
 
-    Python's cyclic garbage collector is paused for the run (:func:`_gc_paused`): a run
-    allocates many short-lived objects (arrays, event dicts) that reference counting frees,
-    and each collection they trigger walks every object of the process (with numba and
-    scipy loaded, about 3 % of a sweep's time)."""
-    with _gc_paused():
-        return _simulate_run(spec, run)
+
+def run_parts(spec, run) -> int:
+    """How many parts a run is simulated in (:func:`simulate_part`): one per PART_S s of a
+    synthetic sea (its windows do not share a state, each starting from rest), one for a
+    deck record (simulated whole).  A part is a pool's unit of work, so that the last runs
+    of a sweep do not leave workers idle."""
+    if "record" in run["sea"]:
+        return 1
+    return max(1, math.ceil(spec["duration_s"] / PART_S - 1e-9))
 
 
 @contextmanager
 def _gc_paused():
-    """Pause the cyclic garbage collector (``gc.disable``) within the block, and restore its
-    state after it; cycles made meanwhile are collected at a later collection."""
+    """Pause Python's cyclic garbage collector (``gc.disable``) within the block, and restore
+    its state after it; cycles made meanwhile are collected at a later collection.  A run
+    allocates many short-lived objects (arrays, event dicts) that reference counting frees,
+    and each collection they trigger walks every object of the process (with numba and
+    scipy loaded, about 3 % of a sweep's time)."""
     was = gc.isenabled()
     gc.disable()
     try:
@@ -234,25 +257,52 @@ def _gc_paused():
             gc.enable()
 
 
-def _simulate_run(spec, run) -> RunOutput:
+@dataclass(frozen=True)
+class PartOutput:
+    """One part of a run (:func:`simulate_part`): the windows that start within its span, in
+    time order, their impact rows and what :func:`finish_run` needs of them.
+
+    segments: per window (k0, values): the samples k0, k0 + 1, … of the run's 1 kHz seat
+    record that the window writes (:func:`window_samples`), m/s²; simulated_s: per window,
+    the simulated time, s; dt_s: the last window's output step (None without windows);
+    stats: the deck source's statistics; duration_s: the run's sea, s."""
+
+    part: int
+    parts: int
+    impacts: list
+    windows: list
+    segments: list
+    simulated_s: list
+    dt_s: float | None
+    stats: dict
+    duration_s: float
+    wall_s: float
+
+
+def simulate_part(spec, run, part, parts) -> PartOutput:
+    """Simulate the windows of run ``run`` whose start lies in part ``part`` of ``parts``
+    equal spans of its sea (the last one takes the rest), with Python's cyclic garbage
+    collector paused (:func:`_gc_paused`).  Each window is one simulation from the seat at
+    rest, so a part's results do not depend on the others."""
+    if not (isinstance(parts, int) and isinstance(part, int) and 0 <= part < parts):
+        raise ValueError(f"part {part!r} of {parts!r}: accepted 0 <= part < parts")
+    with _gc_paused():
+        return _simulate_part(spec, run, part, parts)
+
+
+def _simulate_part(spec, run, part, parts) -> PartOutput:
     from sms_mj.engine.deck import DeckExcitation
     from sms_mj.injury import dri as dri_mod
-    from sms_mj.injury.iso2631_1 import health_metrics
-    from sms_mj.injury.iso2631_5 import Exposure, iso2631_5_2004
-    from sms_mj.injury.records import SeatRecord
     from sms_mj.engine.simulate import simulate
 
     t_run = time.perf_counter()
-    sea = run["sea"]
     source = deck_source(spec, run)
-    times, durs, ffs, st = source.times, source.durations, source.free_fall, source.stats
+    times, durs, ffs = source.times, source.durations, source.free_fall
     model, spring, static_len, compiled = _prepared(spec["model"], run["params"])
     fs = RECORD_HZ
     duration = source.duration_s
-    full_t = np.arange(0.0, duration, 1.0 / fs)
-    seat_az = np.zeros_like(full_t)
-    rows, done = [], []
-    simulated = 0.0
+    n_record = len(record_grid(duration))
+    rows, done, segments, simulated, dt = [], [], [], [], None
     sensor = f"{spring}_length"
 
     def settled_now(ph, row):
@@ -262,7 +312,10 @@ def _simulate_run(spec, run) -> RunOutput:
     # need the seat there); a sea state's deck is at rest between its impacts' windows
     wins = ([[0.0, duration, list(range(len(times)))]] if isinstance(source, RecordSource) and len(times)
             else _windows(times, durs, ffs, duration))
+    lo_s, hi_s = part * duration / parts, (part + 1) * duration / parts
     for w0, w1, idx in wins:
+        if not (lo_s <= w0 < hi_s or (part == parts - 1 and w0 >= hi_s)):
+            continue
         # one run per window, long enough for the extensions; it stops at the first settled
         # check after the window's nominal end (no window is simulated twice)
         # on the record's grid: the window samples its deck where a continuous run would
@@ -275,12 +328,13 @@ def _simulate_run(spec, run) -> RunOutput:
         L = res.lengths[:, res.element_names.index(spring)]
         v_end, L_end = res.seat_rel_vel[-1], float(L[-1])
         at_rest = settled(v_end, L_end, static_len)
-        simulated += float(res.t[-1])
+        simulated.append(float(res.t[-1]))
+        dt = float(res.dt)
         seat = res.seat_acc[:, 2]  # unfiltered: DRI and the exposure record
         seat_f, cut = peak_signal(seat, 1.0 / res.dt)  # the peaks' 10 Hz rigid-body signal
         deck = res.deck["az"]
         tt = res.t + t[0]
-        merge_window(seat_az, fs, t[0], tt, seat)
+        segments.append(window_samples(n_record, fs, t[0], tt, seat))
         done.append(Window(float(t[0]), float(tt[-1]), tuple(map(float, v_end)), L_end, at_rest))
         dri_t = dri_mod.dri_history(seat, res.dt)
         for i, (lo, hi) in zip(idx, impact_spans(t[0], tt[-1], times, idx)):
@@ -293,6 +347,46 @@ def _simulate_run(spec, run) -> RunOutput:
                 max_spring_length_m=float(L[m].max()),
                 bottoming_events=bottoming_events(res.events, t[0], lo, hi),
                 settled=at_rest, filter_hz=cut))
+    return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated, dt_s=dt,
+                      stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run)
+
+
+def record_grid(duration_s):
+    """The run's seat record's sample times (n,), s: 0, 1/RECORD_HZ, … below ``duration_s``."""
+    return np.arange(0.0, duration_s, 1.0 / RECORD_HZ)
+
+
+def finish_run(spec, run, parts) -> RunOutput:
+    """A run from all its parts (:func:`simulate_part`, ``parts``: each part of the split
+    they were simulated in once, in any order): the seat record merged from the windows in time order (zero between them), its
+    exposure metrics (ISO 2631-1 and ISO 2631-5, as :func:`sms_mj.api.metrics` calls them)
+    and the run row."""
+    parts = sorted(parts, key=lambda p: p.part)
+    n = parts[0].parts if parts else 0
+    if not parts or [(p.part, p.parts) for p in parts] != [(k, n) for k in range(n)]:
+        raise ValueError(f"run {run['run']}: parts {[p.part for p in parts]} of {n}, expected each of 0 … {n - 1} once")
+    with _gc_paused():
+        return _finish_run(spec, run, parts)
+
+
+def _finish_run(spec, run, parts) -> RunOutput:
+    from sms_mj.injury.iso2631_1 import health_metrics
+    from sms_mj.injury.iso2631_5 import Exposure, iso2631_5_2004
+    from sms_mj.injury.records import SeatRecord
+
+    t_run = time.perf_counter()
+    sea, st, fs = run["sea"], parts[0].stats, RECORD_HZ
+    full_t = record_grid(parts[0].duration_s)
+    seat_az = np.zeros_like(full_t)
+    rows = [r for p in parts for r in p.impacts]
+    for p in parts:
+        for k0, values in p.segments:
+            seat_az[k0:k0 + len(values)] = values
+    simulated = 0.0
+    for p in parts:
+        for s in p.simulated_s:
+            simulated += s
+    dts = [p.dt_s for p in parts if p.dt_s is not None]
     exposure = {}
     if rows:
         # the two exposure families of :func:`sms_mj.api.metrics`, called as it calls them (the
@@ -321,9 +415,10 @@ def _simulate_run(spec, run) -> RunOutput:
         max_seat_peak_g=max((r.seat_peak_g for r in rows), default=0.0),
         unsettled_windows=sum(not r.settled for r in rows), simulated_s=simulated, record_s=len(full_t) / fs,
         impacts_above_iso2631_5_validity=n_out,
-        dt_s=float(res.dt) if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
-        wall_s=time.perf_counter() - t_run)
-    return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az, windows=done)
+        dt_s=dts[-1] if rows else None, stepping=spec.get("stepping", "adaptive"), **exposure,
+        wall_s=time.perf_counter() - t_run + sum(p.wall_s for p in parts))
+    return RunOutput(impacts=rows, run=run_row, record_t=full_t, record_az=seat_az,
+                     windows=[w for p in parts for w in p.windows])
 
 
 _LOCAL = threading.local()  # per thread: a compile and its MjData serve one run at a time

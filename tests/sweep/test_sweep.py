@@ -40,11 +40,17 @@ def tables(out):
     return pq.read_table(out / "impacts.parquet"), pq.read_table(out / "runs.parquet")
 
 
-def test_same_results_for_any_worker_count_and_dask(tmp_path, capsys):
+def test_same_results_for_any_worker_count_and_dask(tmp_path, capsys, monkeypatch):
+    """One worker with each run whole; two processes and Dask with each run in 4 parts
+    (:func:`sms_mj.sweep.run_parts`): the same tables."""
     f = write(tmp_path)
     assert main(["sweep", str(f), "--out", str(tmp_path / "w1"), "--workers", "1", "--json"]) == 0
     s = json.loads(capsys.readouterr().out)
     assert {"runs", "impacts", "wall_s", "impacts_per_s"} <= set(s) and s["runs"] == 2 and s["impacts"] > 0
+    from sms_mj.sweep import run as run_mod
+
+    monkeypatch.setattr(run_mod, "PART_S", 6.0)
+    assert sweep.run_parts(sweep.load(f), sweep.load(f)["runs"][0]) == 4
     assert main(["sweep", str(f), "--out", str(tmp_path / "w2"), "--workers", "2", "--json"]) == 0
     from distributed import LocalCluster
 
@@ -93,8 +99,9 @@ def test_runs_of_one_model_in_one_process_equal_fresh_ones():
 
 
 def test_each_task_carries_its_own_run_not_the_sweeps_list(tmp_path):
-    """A task sent to a worker holds the spec without ``runs`` (which would make the bytes
-    sent grow with the square of the runs) and its one run; the rows equal run_sweep's."""
+    """A task sent to a worker (a part of a run, or its finish) holds the spec without
+    ``runs`` (which would make the bytes sent grow with the square of the runs) and its one
+    run; a finish holds that run's parts alone; the rows equal run_sweep's."""
     from sms_mj.sweep.execute import SerialExecutor, execute
 
     spec = sweep.parse(__import__("tomllib").loads(SWEEP.format(dur=15.0, rep=2)), "t")
@@ -106,7 +113,13 @@ def test_each_task_carries_its_own_run_not_the_sweeps_list(tmp_path):
             return super().submit(fn, *args, **kwargs)
 
     n = execute(spec, tmp_path / "a", spec["runs"], Recording(), in_flight=1)
-    assert [a[1] for a in sent] == spec["runs"] and all("runs" not in a[0] for a in sent)
+    assert all("runs" not in a[0] for a in sent)
+    assert [a[1] for i, a in enumerate(sent) if i == 0 or a[1] != sent[i - 1][1]] == spec["runs"]
+    finishes = [a for a in sent if isinstance(a[2], list)]
+    assert [a[1] for a in finishes] == spec["runs"]
+    for a in finishes:  # the run's parts, each sent once, in its own tasks just before
+        assert sorted(p.part for p in a[2]) == list(range(sweep.run_parts(spec, a[1])))
+        assert all(r.run == a[1]["run"] for p in a[2] for r in p.impacts)
     assert n > 0
     s = sweep.run_sweep(spec, tmp_path / "b", workers=1, progress=False)
     from sms_mj.sweep.results import gather

@@ -183,3 +183,40 @@ def test_a_deck_record_is_one_window_from_its_start(tmp_path):
     assert len(out.impacts) >= 1 and len(out.windows) == 1
     assert out.windows[0].start_s == 0.0
     assert t[-1] - 5e-3 <= out.windows[0].end_s <= t[-1]  # to its last samples (the grid, the solver's step)
+
+
+def _same_run(a, b):
+    """Two RunOutputs equal to the last bit (all but the wall clock)."""
+    assert [r.to_dict() for r in a.impacts] == [r.to_dict() for r in b.impacts]
+    ra, rb = a.run.to_dict(), b.run.to_dict()
+    ra.pop("wall_s"), rb.pop("wall_s")
+    assert ra == rb
+    np.testing.assert_array_equal(a.record_t, b.record_t)
+    np.testing.assert_array_equal(a.record_az, b.record_az)
+    assert a.windows == b.windows
+
+
+def test_a_run_in_parts_equals_it_whole_to_the_last_bit(monkeypatch):
+    """A synthetic sea's run split into parts (its windows by span of sea, simulated apart and
+    finished in any order) gives the run simulated whole, every value to the last bit; a
+    record stays one part.  Seat A (gas) at 60 %, 90 kg, so that some windows bottom."""
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 60.0, "seed": 3,
+                        "params": {"setting_pct": 60.0, "occupant_kg": 90.0}, "sea": {"speed_kn": 35.0, "hs_m": 1.5}})
+    run = spec["runs"][0]
+    monkeypatch.setattr(run_mod, "PART_S", 1e9)
+    assert sweep.run_parts(spec, run) == 1
+    whole = sweep.simulate_run(spec, run)
+    assert any(r.bottoming_events for r in whole.impacts) and len(whole.windows) >= 6
+    monkeypatch.setattr(run_mod, "PART_S", 13.0)
+    n = sweep.run_parts(spec, run)
+    assert n == 5
+    parts = [sweep.simulate_part(spec, run, p, n) for p in reversed(range(n))]
+    assert sum(bool(p.windows) for p in parts) >= 3  # the windows really are spread over the parts
+    assert sum(len(p.windows) for p in parts) == len(whole.windows)
+    _same_run(sweep.finish_run(spec, run, parts), whole)
+    _same_run(sweep.simulate_run(spec, run), whole)
+    with pytest.raises(ValueError, match=r"run 0: parts \[0, 1, 2, 3\] of 5, expected each of 0 … 4 once"):
+        sweep.finish_run(spec, run, parts[1:])
+    with pytest.raises(ValueError, match=r"part 5 of 5: accepted 0 <= part < parts"):
+        sweep.simulate_part(spec, run, 5, 5)
+    assert sweep.run_parts({**spec, "duration_s": 1e12}, {**run, "sea": {"record": "deck.csv"}}) == 1
