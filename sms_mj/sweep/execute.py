@@ -90,9 +90,11 @@ def executor_for(*, workers=None, scheduler=None):
 def execute(spec, out, todo, executor, *, in_flight, progress=None):
     """Run ``todo`` (runs of ``spec``) on ``executor``, their parts and then their finishes
     (module docstring), with at most ``in_flight`` tasks at once; ``progress(impacts)`` is
-    called as each run finishes.  Returns the impacts simulated."""
+    called as each run finishes.  Returns the impacts simulated.  With one task in flight
+    a run is one part: there is no idle worker for smaller tasks to fill."""
     task_spec = {k: v for k, v in spec.items() if k != "runs"}  # each task carries its own run
-    queue = deque((run, p, run_parts(spec, run)) for run in todo for p in range(run_parts(spec, run)))
+    counts = [(run, run_parts(spec, run) if in_flight > 1 else 1) for run in todo]
+    queue = deque((run, p, n) for run, n in counts for p in range(n))
     pending, got, n_imp = {}, {}, 0
     while queue or pending:
         while queue and len(pending) < in_flight:

@@ -301,7 +301,7 @@ def _simulate_part(spec, run, part, parts) -> PartOutput:
     model, spring, static_len, compiled = _prepared(spec["model"], run["params"])
     fs = RECORD_HZ
     duration = source.duration_s
-    n_record = len(record_grid(duration))
+    n_record = record_length(duration)
     rows, done, segments, simulated, dt = [], [], [], [], None
     sensor = f"{spring}_length"
 
@@ -354,6 +354,11 @@ def _simulate_part(spec, run, part, parts) -> PartOutput:
 def record_grid(duration_s):
     """The run's seat record's sample times (n,), s: 0, 1/RECORD_HZ, … below ``duration_s``."""
     return np.arange(0.0, duration_s, 1.0 / RECORD_HZ)
+
+
+def record_length(duration_s) -> int:
+    """The length of :func:`record_grid` without building it: numpy's ceil(stop / step)."""
+    return max(0, math.ceil(duration_s / (1.0 / RECORD_HZ)))
 
 
 def finish_run(spec, run, parts) -> RunOutput:

@@ -220,3 +220,11 @@ def test_a_run_in_parts_equals_it_whole_to_the_last_bit(monkeypatch):
     with pytest.raises(ValueError, match=r"part 5 of 5: accepted 0 <= part < parts"):
         sweep.simulate_part(spec, run, 5, 5)
     assert sweep.run_parts({**spec, "duration_s": 1e12}, {**run, "sea": {"record": "deck.csv"}}) == 1
+
+
+@pytest.mark.parametrize("duration", [600.0, 25.0, 12.0, 0.999, 1e-3, 0.0015, 123.4567, 1e-4, 0.0])
+def test_record_length_is_the_record_grids(duration):
+    """The parts size their record samples by :func:`record_length`, the finish builds the
+    record by :func:`record_grid`: the same length, on the grid's own edge cases (whole
+    multiples of 1 ms, below one sample, zero)."""
+    assert run_mod.record_length(duration) == len(run_mod.record_grid(duration))
