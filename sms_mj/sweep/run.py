@@ -238,7 +238,7 @@ def run_parts(spec, run) -> int:
     of a sweep do not leave workers idle."""
     if "record" in run["sea"]:
         return 1
-    return max(1, math.ceil(spec["duration_s"] / PART_S - 1e-9))
+    return max(1, math.ceil(spec["duration_s"] / PART_S))
 
 
 @contextmanager
@@ -281,7 +281,7 @@ class PartOutput:
 
 def simulate_part(spec, run, part, parts) -> PartOutput:
     """Simulate the windows of run ``run`` whose start lies in part ``part`` of ``parts``
-    equal spans of its sea (the last one takes the rest), with Python's cyclic garbage
+    equal spans of its sea (a start t in part floor(t · parts / duration)), with Python's cyclic garbage
     collector paused (:func:`_gc_paused`).  Each window is one simulation from the seat at
     rest, so a part's results do not depend on the others."""
     if not (isinstance(parts, int) and isinstance(part, int) and 0 <= part < parts):
@@ -312,9 +312,8 @@ def _simulate_part(spec, run, part, parts) -> PartOutput:
     # need the seat there); a sea state's deck is at rest between its impacts' windows
     wins = ([[0.0, duration, list(range(len(times)))]] if isinstance(source, RecordSource) and len(times)
             else _windows(times, durs, ffs, duration))
-    lo_s, hi_s = part * duration / parts, (part + 1) * duration / parts
     for w0, w1, idx in wins:
-        if not (lo_s <= w0 < hi_s or (part == parts - 1 and w0 >= hi_s)):
+        if part_of(w0, parts, duration) != part:
             continue
         # one run per window, long enough for the extensions; it stops at the first settled
         # check after the window's nominal end (no window is simulated twice)
@@ -349,6 +348,13 @@ def _simulate_part(spec, run, part, parts) -> PartOutput:
                 settled=at_rest, filter_hz=cut))
     return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated, dt_s=dt,
                       stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run)
+
+
+def part_of(t_s, parts, duration_s) -> int:
+    """The part (0 … parts − 1) of a sea of ``duration_s`` s in ``parts`` equal spans whose
+    span holds time ``t_s`` (s, ≥ 0): floor(t · parts / duration); a time at the sea's end or
+    past it (a rounding of t · parts) in the last part."""
+    return min(int(t_s * parts // duration_s), parts - 1)
 
 
 def record_grid(duration_s):

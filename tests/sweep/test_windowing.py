@@ -217,9 +217,13 @@ def test_a_run_in_parts_equals_it_whole_to_the_last_bit(monkeypatch):
     _same_run(sweep.simulate_run(spec, run), whole)
     with pytest.raises(ValueError, match=r"run 0: parts \[0, 1, 2, 3\] of 5, expected each of 0 … 4 once"):
         sweep.finish_run(spec, run, parts[1:])
+    with pytest.raises(ValueError, match=r"run 0: parts \[\] of 0, expected each of 0 … -1 once"):
+        sweep.finish_run(spec, run, [])
     with pytest.raises(ValueError, match=r"part 5 of 5: accepted 0 <= part < parts"):
         sweep.simulate_part(spec, run, 5, 5)
     assert sweep.run_parts({**spec, "duration_s": 1e12}, {**run, "sea": {"record": "deck.csv"}}) == 1
+    monkeypatch.setattr(run_mod, "PART_S", 120.0)  # one part per whole 120 s, a shorter sea one
+    assert [sweep.run_parts({**spec, "duration_s": d}, run) for d in (600.0, 600.5, 120.0, 15.0)] == [5, 6, 1, 1]
 
 
 @pytest.mark.parametrize("duration", [600.0, 25.0, 12.0, 0.999, 1e-3, 0.0015, 123.4567, 1e-4, 0.0])
@@ -228,3 +232,17 @@ def test_record_length_is_the_record_grids(duration):
     record by :func:`record_grid`: the same length, on the grid's own edge cases (whole
     multiples of 1 ms, below one sample, zero)."""
     assert run_mod.record_length(duration) == len(run_mod.record_grid(duration))
+
+
+@pytest.mark.parametrize("parts", [1, 2, 3, 5, 7])
+def test_part_of_splits_the_sea_into_equal_spans(parts):
+    """Each span [k·d/n, (k+1)·d/n) is part k; the sea's end, and a start a rounding puts past
+    it, are in the last part; the parts of increasing times never decrease."""
+    d = 600.0
+    for k in range(parts):
+        assert run_mod.part_of(k * d / parts, parts, d) == k
+        assert run_mod.part_of(np.nextafter((k + 1) * d / parts, 0.0), parts, d) == k
+    assert run_mod.part_of(d, parts, d) == parts - 1 and run_mod.part_of(2 * d, parts, d) == parts - 1
+    t = np.sort(np.random.default_rng(parts).uniform(0.0, d, 2000))
+    got = [run_mod.part_of(float(x), parts, d) for x in t]
+    assert got == sorted(got) and set(got) <= set(range(parts))
