@@ -98,8 +98,9 @@ MODULES = {
 # positions), which computes no reported quantity
 PRESENTATION = {"seastate": ("write_exceedance_plot",)}
 # module key → the functions mutated (the rest of the file is left alone)
-FUNCTIONS = {"sweep_windows": ("_windows", "settled", "window_samples", "merge_window", "impact_spans", "bottoming_events",
-                              "run_parts", "simulate_part", "_simulate_part", "part_of", "record_length", "finish_run", "_finish_run")}
+FUNCTIONS = {"sweep_windows": ("_windows", "settled", "window_samples", "write_samples", "merge_window", "impact_spans",
+                              "bottoming_events", "run_parts", "simulate_part", "_simulate_part", "part_of",
+                              "record_length", "finish_run", "_finish_run")}
 
 SKIP_CALLS = ("require", "require_finite", "InputError", "ValueError", "TypeError")
 

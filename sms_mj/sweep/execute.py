@@ -51,10 +51,6 @@ def write_run(out, rows, run_row):
     atomic_write(d / f"{name}.json", lambda p: p.write_text(row))
 
 
-def _part(spec, run, part, parts):
-    return simulate_part(spec, run, part, parts)
-
-
 def _finish(spec, run, parts, out):
     o = finish_run(spec, run, parts)
     write_run(out, o.impacts, o.run)
@@ -102,7 +98,7 @@ def execute(spec, out, todo, executor, *, in_flight, progress=None):
             if p is None:  # all of the run's parts are in: its finish
                 pending[executor.submit(_finish, task_spec, run, got.pop(run["run"]), str(out))] = task
             else:
-                pending[executor.submit(_part, task_spec, run, p, n)] = task
+                pending[executor.submit(simulate_part, task_spec, run, p, n)] = task
         finished, _ = wait(pending, return_when=FIRST_COMPLETED)
         for f in finished:
             run, p, n = pending.pop(f)

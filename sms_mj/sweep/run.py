@@ -165,11 +165,17 @@ def window_samples(n, fs, t0, tt, seat):
     return k0, np.interp(np.arange(k0, k1) / fs, tt, seat)
 
 
+def write_samples(record, segments):
+    """Write ``segments`` ((k0, values) pairs of :func:`window_samples`) into the run's record
+    (n,), in place and in their order (a later window's samples over an earlier one's)."""
+    for k0, values in segments:
+        record[k0:k0 + len(values)] = values
+
+
 def merge_window(record, fs, t0, tt, seat):
     """Write one window's seat signal into the run's record (n,), in place: the samples of
     :func:`window_samples`; the others are untouched."""
-    k0, values = window_samples(len(record), fs, t0, tt, seat)
-    record[k0:k0 + len(values)] = values
+    write_samples(record, [window_samples(len(record), fs, t0, tt, seat)])
 
 
 def impact_spans(t0, t_end, times, idx):
@@ -207,7 +213,7 @@ class RunOutput:
 
     record_t: (n,) s of the sea, the 1 kHz grid 0, 1 ms, … below the run's duration;
     record_az: (n,) m/s², the seat's absolute vertical acceleration (deck axes, unfiltered),
-    merged from the windows (:func:`merge_window`) and zero between them;
+    merged from the windows (:func:`window_samples`, :func:`write_samples`) and zero between them;
     windows: the simulated windows (:class:`Window`), in time order."""
 
     impacts: list
@@ -281,9 +287,9 @@ class PartOutput:
 
 def simulate_part(spec, run, part, parts) -> PartOutput:
     """Simulate the windows of run ``run`` whose start lies in part ``part`` of ``parts``
-    equal spans of its sea (a start t in part floor(t · parts / duration)), with Python's cyclic garbage
-    collector paused (:func:`_gc_paused`).  Each window is one simulation from the seat at
-    rest, so a part's results do not depend on the others."""
+    equal spans of its sea (:func:`part_of`), with Python's cyclic garbage collector paused
+    (:func:`_gc_paused`).  Each window is one simulation from the seat at rest, so a part's
+    results do not depend on the others."""
     if not (isinstance(parts, int) and isinstance(part, int) and 0 <= part < parts):
         raise ValueError(f"part {part!r} of {parts!r}: accepted 0 <= part < parts")
     with _gc_paused():
@@ -346,8 +352,8 @@ def _simulate_part(spec, run, part, parts) -> PartOutput:
                 max_spring_length_m=float(L[m].max()),
                 bottoming_events=bottoming_events(res.events, t[0], lo, hi),
                 settled=at_rest, filter_hz=cut))
-    return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated, dt_s=dt,
-                      stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run)
+    return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated,
+                      dt_s=dt, stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run)
 
 
 def part_of(t_s, parts, duration_s) -> int:
@@ -369,13 +375,14 @@ def record_length(duration_s) -> int:
 
 def finish_run(spec, run, parts) -> RunOutput:
     """A run from all its parts (:func:`simulate_part`, ``parts``: each part of the split
-    they were simulated in once, in any order): the seat record merged from the windows in time order (zero between them), its
-    exposure metrics (ISO 2631-1 and ISO 2631-5, as :func:`sms_mj.api.metrics` calls them)
-    and the run row."""
+    they were simulated in once, in any order): the seat record merged from the windows in
+    time order (zero between them), its exposure metrics (ISO 2631-1 and ISO 2631-5, as
+    :func:`sms_mj.api.metrics` calls them) and the run row."""
     parts = sorted(parts, key=lambda p: p.part)
     n = parts[0].parts if parts else 0
     if not parts or [(p.part, p.parts) for p in parts] != [(k, n) for k in range(n)]:
-        raise ValueError(f"run {run['run']}: parts {[p.part for p in parts]} of {n}, expected each of 0 … {n - 1} once")
+        raise ValueError(f"run {run['run']}: parts {[p.part for p in parts]} of {n}, "
+                         f"expected each of 0 … {n - 1} once")
     with _gc_paused():
         return _finish_run(spec, run, parts)
 
@@ -390,13 +397,8 @@ def _finish_run(spec, run, parts) -> RunOutput:
     full_t = record_grid(parts[0].duration_s)
     seat_az = np.zeros_like(full_t)
     rows = [r for p in parts for r in p.impacts]
-    for p in parts:
-        for k0, values in p.segments:
-            seat_az[k0:k0 + len(values)] = values
-    simulated = 0.0
-    for p in parts:
-        for s in p.simulated_s:
-            simulated += s
+    write_samples(seat_az, [seg for p in parts for seg in p.segments])
+    simulated = sum(s for p in parts for s in p.simulated_s)  # in window order, as one run would add them
     dts = [p.dt_s for p in parts if p.dt_s is not None]
     exposure = {}
     if rows:
