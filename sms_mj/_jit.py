@@ -20,7 +20,7 @@ module closes both:
 Not closed: when such a caller is compiled anew, numba links in each kernel from that
 kernel's own cache, which is keyed on the kernel's file alone; a kernel that inlines a
 helper from ``elements/_common.py`` is therefore still loaded stale after an edit of only
-that helper, until its cache is deleted (``docs/validation.md``; ``tools/mutate.py`` gives
+that helper, until its cache is deleted (``docs/validation.md``; ``tools/mutation.py`` gives
 such mutants an empty cache).  Generated files pile up, one set per salt; the folder may be
 deleted at any time.
 

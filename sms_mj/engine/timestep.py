@@ -156,14 +156,21 @@ def choose(model: SeatModel, physics: SeatPhysics, *, dt: float | None = None, i
     if w * dt > limit:
         raise InputError(
             f"dt {dt:g} s is unstable for element '{name}' ({why}): h·ω_max = {w * dt:.3g} > {limit} "
-            f"({integrator} stability bound); use dt <= {_down(limit / w):.3g} s (accurate: {auto:.3g} s)")
+            f"({integrator} stability bound); use dt <= {stable_suggestion(limit, w):.3g} s (accurate: {auto:.3g} s)")
     return float(dt), w, name
 
 
-def _down(x: float, digits: int = 3) -> float:
-    """x rounded down to ``digits`` significant digits (a suggested step that is itself stable)."""
+def stable_suggestion(limit: float, w: float, digits: int = 3) -> float:
+    """The step that a refusal suggests, s: limit/ω rounded down to ``digits`` significant
+    digits, and one unit of the last digit lower where ω times it (as printed) still rounds
+    above ``limit`` (limit/ω a short decimal to a float step), so that the suggested step is
+    itself accepted."""
+    x = limit / w
     e = 10.0 ** (math.floor(math.log10(x)) - digits + 1)
-    return math.floor(x / e) * e
+    n = math.floor(x / e)
+    while n > 1 and w * float(f"{n * e:.{digits}g}") > limit:
+        n -= 1
+    return float(f"{n * e:.{digits}g}")
 
 
 def rates(model: SeatModel, physics: SeatPhysics, meff: np.ndarray) -> tuple[float, float, float]:

@@ -317,12 +317,7 @@ def write_chart(ch: SettingChart, out: str | Path) -> SettingChart:
     binding_value, binding_limit, meets_all, pressure_bar) and ``setting-chart.png`` (the setting against
     the occupant's mass, each point labelled with its binding criterion: the chart a crew
     puts beside the seat) into directory ``out``; returns the chart with their paths."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from sms_mj.records import atomic_write, write_csv
+    from sms_mj.records import write_csv
 
     out = Path(out)
     rows = ch.rows
@@ -334,6 +329,32 @@ def write_chart(ch: SettingChart, out: str | Path) -> SettingChart:
                ["" if r.binding_value is None else r.binding_value for r in rows],
                ["" if r.binding_limit is None else r.binding_limit for r in rows],
                [int(r.meets_all) for r in rows], ["" if r.pressure_bar is None else r.pressure_bar for r in rows]])
+    _draw_chart(rows, out / "setting-chart.png")
+    return dataclasses.replace(ch, csv=str(out / "setting-chart.csv"), png=str(out / "setting-chart.png"))
+
+
+def chart_table(rows: Sequence[ChartRow]) -> tuple[list[str], list[list[str]]]:
+    """(column labels, cell texts) of the setting chart's table: the occupant (kg, plus the
+    equipment), the setting (%), the charge pressure (bar; only where a row has one) and
+    whether every criterion is met."""
+    gas = any(r.pressure_bar is not None for r in rows)
+    cells = [[f"{r.occupant_kg:g}" + (f" + {r.equipment_kg:g}" if r.equipment_kg else ""), f"{r.setting_pct:g} %"]
+             + ([f"{r.pressure_bar:.2f} bar" if r.pressure_bar is not None else "–"] if gas else [])
+             + ["yes" if r.meets_all else "no"] for r in rows]
+    labels = ["occupant kg", "set the seat to"] + (["charge pressure"] if gas else []) + ["all criteria met"]
+    return labels, cells
+
+
+def _draw_chart(rows: Sequence[ChartRow], path: Path) -> None:
+    """Draw ``setting-chart.png``: the setting against the mass, each point labelled with its
+    binding criterion, beside :func:`chart_table`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from sms_mj.records import atomic_write
+
     fig, (ax, tx) = plt.subplots(1, 2, figsize=(11, 4.4), gridspec_kw={"width_ratios": [1.2, 1]})
     m = [r.occupant_kg for r in rows]
     st = [r.setting_pct for r in rows]
@@ -347,20 +368,15 @@ def write_chart(ch: SettingChart, out: str | Path) -> SettingChart:
     ax.set_title("recommended setting (label: the criterion that decided)", fontsize=10)
     ax.grid(True, alpha=0.3)
     tx.axis("off")
-    gas = any(r.pressure_bar is not None for r in rows)
-    cells = [[f"{r.occupant_kg:g}" + (f" + {r.equipment_kg:g}" if r.equipment_kg else ""), f"{r.setting_pct:g} %"]
-             + ([f"{r.pressure_bar:.2f} bar" if r.pressure_bar is not None else "–"] if gas else [])
-             + ["yes" if r.meets_all else "no"] for r in rows]
-    labels = ["occupant kg", "set the seat to"] + (["charge pressure"] if gas else []) + ["all criteria met"]
+    labels, cells = chart_table(rows)
     tbl = tx.table(cellText=cells, colLabels=labels, loc="center", cellLoc="center")
     tbl.auto_set_font_size(False)
     tbl.set_fontsize(9)
     tbl.scale(1, 1.6)
     tx.set_title("setting chart", fontsize=11)
     fig.tight_layout()
-    atomic_write(out / "setting-chart.png", lambda p: fig.savefig(p, dpi=110, format="png"))
+    atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png"))
     plt.close(fig)
-    return dataclasses.replace(ch, csv=str(out / "setting-chart.csv"), png=str(out / "setting-chart.png"))
 
 
 def setting_chart(spec: SweepSpec | str | Path, out: str | Path | None = None, *, workers: int | None = None,

@@ -252,6 +252,10 @@ def test_a_stop_asked_inside_the_rest_steps_the_rest():
                    stop=lambda ph, row: seen.append(row[0]) is not None)
     ref = simulate(model, deck, duration=0.6, record_bodies=False)
     assert seen and res.t.size == ref.t.size
+    # the stop is asked every 0.05 s (the docstring's cadence) from 0.05 s, on the first sample
+    # past each check: 0.6 s gives 12 checks at most, and at least 9 with the ≤ 8 ms steps; a
+    # skipped rest (the deck moves at 0.3 s) would leave 6 at most
+    assert 9 <= len(seen) <= 12
     assert np.max(np.abs(res.qpos - ref.qpos)) < 1e-9
     assert np.max(np.abs(res.seat_acc - ref.seat_acc)) < 1e-6 * G
 

@@ -146,3 +146,43 @@ def test_rail_carriage_under_pitch_refused(tmp_path):
     with pytest.raises(StructureError, match=r"deck node 'seat' has only u fixed .* pitches"):
         dynamic.simulate(assembly.Model(s, dynamic=True), deck_motion(s.excitation), duration=0.2, dt=1e-3,
                          method="hht")
+
+
+def test_sampled_channel_between_samples_and_after_the_record():
+    """The triangle a = 100 t (t ≤ 0.1 s), 10 − 50 (t − 0.1) (0.1–0.3 s), zero after, m/s²,
+    integrated by hand: v = 50 t², x = 100 t³/6 on the rise; with s = t − 0.1,
+    v = 0.5 + 10 s − 25 s², x = x(0.1) + 0.5 s + 5 s² − 25 s³/3 on the fall; after the record
+    the velocity v(0.3) = 1.5 m/s is kept.  Evaluated off the samples, where the cubic terms
+    of the interpolation count."""
+    ch = Channel("sampled", t=np.array([0.0, 0.1, 0.3]), a=np.array([0.0, 10.0, 0.0]))
+    t = np.array([0.05, 0.2, 0.25, 0.5])
+    a, v, x = ch(t)
+    s = t[1:3] - 0.1
+    x1 = 100 * 0.1 ** 3 / 6
+    x3 = x1 + 0.5 * 0.2 + 5 * 0.2 ** 2 - 25 * 0.2 ** 3 / 3
+    assert a == pytest.approx([5.0, 5.0, 2.5, 0.0])
+    assert v == pytest.approx([50 * 0.05 ** 2, *(0.5 + 10 * s - 25 * s ** 2), 1.5])
+    assert x == pytest.approx([100 * 0.05 ** 3 / 6, *(x1 + 0.5 * s + 5 * s ** 2 - 25 * s ** 3 / 3), x3 + 1.5 * 0.2])
+
+
+def test_a_row_of_blank_cells_in_a_deck_record_is_skipped(tmp_path):
+    """A row of empty cells (``,``) between samples is skipped like an empty line: the
+    channels equal those of the same record without it."""
+    from fem_reference.excitation import read_deck_csv
+
+    body = ["t,az", "0.0,0.0", "0.1,10.0", "0.3,0.0"]
+    plain, blank = tmp_path / "plain.csv", tmp_path / "blank.csv"
+    plain.write_text("\n".join(body) + "\n")
+    blank.write_text("\n".join(body[:2] + [" , "] + body[2:]) + "\n")
+    a, b = read_deck_csv(plain), read_deck_csv(blank)
+    t = np.linspace(0.0, 0.4, 9)
+    for name in ("az",):
+        np.testing.assert_array_equal(np.array(a[name](t)), np.array(b[name](t)))
+
+
+def test_a_sampled_channel_is_at_rest_before_its_record():
+    """A record that starts at 0.2 s: before it the deck has no acceleration, no velocity and
+    no displacement (the integrals start at the record's first sample)."""
+    ch = Channel("sampled", t=np.array([0.2, 0.3, 0.5]), a=np.array([0.0, 10.0, 0.0]))
+    a, v, x = ch(np.array([0.0, 0.1, 0.19]))
+    assert np.all(a == 0.0) and np.all(v == 0.0) and np.all(x == 0.0)
