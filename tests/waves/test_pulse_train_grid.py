@@ -3,6 +3,7 @@ does not start at zero: a window of a longer record.  Shifting the grid and the 
 the same time must give the same samples (the law is time-invariant), and the grid's own
 spacing must be read from it (``dt`` omitted).  Units: s, m/s²."""
 import numpy as np
+import pytest
 
 from sms_mj import G
 from sms_mj.waves.seastate import pulse_train_mean
@@ -61,3 +62,16 @@ def test_deck_record_is_the_train_on_its_sampling_grid():
     assert t.size == 1000 and t[0] == 0.0
     np.testing.assert_allclose(np.diff(t), 2e-3, rtol=1e-9)
     np.testing.assert_array_equal(az, pulse_train(t, CYCLES["times"], CYCLES["peaks"], CYCLES["durations"]))
+
+
+def test_the_statistics_give_the_durations_in_ms():
+    """``to_dict()['duration_ms']``: the median, least and largest pulse duration, in ms
+    (the seconds of ``durations`` × 1000), computed here with numpy."""
+    from sms_mj.waves.seastate import sea_state
+
+    s = sea_state("frisc", speed_kn=35.0, hs_m=1.0, duration_s=300.0, seed=3)
+    d = s.to_dict()["duration_ms"]
+    ms = np.asarray(s.durations) * 1000.0
+    assert d == {"median": pytest.approx(float(np.median(ms))), "min": pytest.approx(float(ms.min())),
+                 "max": pytest.approx(float(ms.max()))}
+    assert 10.0 < d["min"] <= d["median"] <= d["max"] < 1000.0
