@@ -25,7 +25,7 @@ What cosmic-ray gives here: its operator plugins, their mutation positions and i
   shared cache could run a stale kernel (``docs/validation.md``, "Mutation testing");
 * a filter: no mutant inside ``raise`` or ``assert`` statements, input-check calls
   (``require*``, ``_check*``, ``InputError``) and functions (``_check*``, ``check_*``),
-  annotations, f-strings, or the drawing functions named in ``PRESENTATION``;
+  annotations, f-strings, or the drawing functions a module's entry names (``presentation``);
 * the operators kept (``OPERATORS``): arithmetic among ``+ - * / // % **``, comparisons
   among ``== != < <= > >=``, unary sign and ``not``, ``and``/``or``, ``True``/``False``,
   ``break``/``continue``, a number ± 1, and a ``for`` loop over nothing. Left out: the
@@ -86,11 +86,10 @@ SWEEP = "tests/sweep/test_sweep.py::"
 
 @dataclass(frozen=True)
 class Module:
-    """A module to mutate: its file, the pytest arguments that test it, the top-level
-    functions or classes mutated (all when empty) and the drawing functions left out."""
+    """A module to mutate: its file, the pytest arguments that test it and the drawing
+    functions left out."""
     path: str
     tests: tuple[str, ...]
-    functions: tuple[str, ...] = ()
     presentation: tuple[str, ...] = ()
 
 
@@ -146,12 +145,12 @@ class Mutant:
     def line(self) -> int:
         return self.start[0]
 
-    def describe(self, source: str | None = None) -> str:
-        """The operator and the line; with ``source``, the mutated line too (costs a parse)."""
+    def describe(self, mutated: str | None = None) -> str:
+        """The operator and the line; with the ``mutated`` source, the mutated line too."""
         text = f"{self.operator.removeprefix('core/')}: {self.before.strip()!r}"
-        if source is None:
+        if mutated is None:
             return text
-        after = mutated_source(source, self).splitlines()
+        after = mutated.splitlines()
         return f"{text} → {after[self.line - 1].strip() if self.line - 1 < len(after) else ''!r}"
 
 
@@ -194,11 +193,6 @@ def _skipped(source: str, module: Module) -> list[tuple[tuple[int, int], tuple[i
                 out.append(span(node.returns))
             if node.name.startswith(("_check", "check_")) or node.name in module.presentation:
                 out.append(span(node))
-    if module.functions:
-        keep = sorted(span(n) for n in tree.body
-                      if isinstance(n, (ast.FunctionDef, ast.ClassDef)) and n.name in module.functions)
-        edges = [(0, 0), *[p for s in keep for p in s], (len(lines) + 1, 0)]
-        out.extend((edges[i], edges[i + 1]) for i in range(0, len(edges), 2))
     return out
 
 
@@ -286,7 +280,8 @@ def run_mutants(key: str, copy: Path, ms: list[Mutant], *, timeout: float,
     module = MODULES[key]
     target = copy / module.path
     original = target.read_text()
-    selections = {tests_of.get(m.index, module.tests) if tests_of else module.tests for m in ms} or {module.tests}
+    tests_for = {m.index: (tests_of or {}).get(m.index, module.tests) for m in ms}
+    selections = set(tests_for.values()) or {module.tests}
     warm = Path(tempfile.mkdtemp(prefix="numba-warm-"))
     base = 0.0
     try:
@@ -300,17 +295,18 @@ def run_mutants(key: str, copy: Path, ms: list[Mutant], *, timeout: float,
         print(f"[{key}] {module.path}: running {len(ms)} mutants; baseline {base:.1f} s", flush=True)
         out = []
         for m in ms:
-            tests = tests_of.get(m.index, module.tests) if tests_of else module.tests
+            tests = tests_for[m.index]
             t0 = time.time()
             cache = mutant_cache(warm, module.path)
+            mutated = mutated_source(original, m)
             try:
-                target.write_text(mutated_source(original, m))
+                target.write_text(mutated)
                 rc = run_tests(copy, tests, timeout=max(timeout, 3 * base), cache=cache)
             finally:
                 target.write_text(original)
                 shutil.rmtree(cache, ignore_errors=True)
             status = "timeout" if rc is None else "survived" if rc == 0 else "killed"
-            o = Outcome(key, m.index, m.line, m.describe(original), status, round(time.time() - t0, 1), list(tests))
+            o = Outcome(key, m.index, m.line, m.describe(mutated), status, round(time.time() - t0, 1), list(tests))
             out.append(o)
             print(f"  #{m.index:<5d} line {m.line:<4d} {status:8s} {o.seconds:6.1f} s  {o.description}",
                   flush=True)
@@ -339,10 +335,13 @@ def ci_sample(entries: list[dict]) -> tuple[dict[str, list[Mutant]], dict[str, d
     chosen: dict[str, list[Mutant]] = {}
     tests: dict[str, dict[int, tuple[str, ...]]] = {}
     stale = []
+    of_module: dict[str, list[Mutant]] = {}
     for i, e in enumerate(entries):
         key = e["module"]
         module = MODULES[key]
-        ms = [m for m in mutants((ROOT / module.path).read_text(), module)
+        if key not in of_module:
+            of_module[key] = mutants((ROOT / module.path).read_text(), module)
+        ms = [m for m in of_module[key]
               if m.operator == "core/" + e["operator"] and m.before.strip() == e["line"].strip()]
         nth = int(e.get("nth", 0))
         if nth >= len(ms):

@@ -5,17 +5,7 @@ import numpy as np
 
 from fem_reference.elements import gas_spring as fem_gas
 from sms_mj.elements import gas_spring as gs
-
-STRUT = dict(p0=829147.0, A0=0.001963, stroke=0.071, L_pr=0.233, gamma=1.4, delta=0.05, k_stop=3.6e5, delta_stop=0.05)
-
-
-def _fem_params(p, n):
-    full = {k: d for k, (_, d) in fem_gas.OPTIONAL.items() if isinstance(d, float)}
-    full["delta_stop"] = p["delta"]
-    full.update(p)
-    out = {k: np.full(n, float(v)) for k, v in full.items()}
-    out["gas_model"] = np.full(n, "thesis")
-    return out
+from tests.elements.test_gas_bumper import STRUT, arr
 
 
 def test_series_coil_agrees_with_the_fem_in_extension():
@@ -26,7 +16,7 @@ def test_series_coil_agrees_with_the_fem_in_extension():
     p = dict(STRUT, k_series=2e6, L_series=0.05)
     L = p["L_series"] + p["L_pr"] + np.linspace(0.5 * p["stroke"], p["stroke"] + 0.03, 401)
     F = gs.gas_spring_force(L, **p)
-    F_fem, _ = fem_gas.force_law(L, _fem_params(p, len(L)))
+    F_fem, _ = fem_gas.force_law(L, arr(p, len(L)))
     assert np.sum(F < 0) > 50 and np.sum(F > 0) > 50  # both sides of the extension stop are met
     np.testing.assert_allclose(F, F_fem, rtol=1e-9, atol=1e-6)
 

@@ -6,11 +6,17 @@ import numpy as np
 import pytest
 
 from sms_mj import G
-from sms_mj.waves.seastate import pulse_train_mean
+from sms_mj.waves.seastate import pulse_train_mean, sea_state
 
 CYCLES = dict(times=[0.30, 1.10], peaks=[3.0 * G, 5.0 * G], durations=[0.08, 0.12], free_fall_s=[0.2, 0.25],
               lift_len_s=[0.3, 0.3])
 
+
+
+@pytest.fixture(scope="module")
+def sea():
+    """Five minutes of FRISC at 35 kn in 1 m seas (seed 3)."""
+    return sea_state("frisc", speed_kn=35.0, hs_m=1.0, duration_s=300.0, seed=3)
 
 def test_a_shifted_grid_gives_the_same_samples():
     dt, shift = 1e-3, 7.25
@@ -24,18 +30,15 @@ def test_a_shifted_grid_gives_the_same_samples():
                                atol=1e-9 * np.max(np.abs(base)))
 
 
-def test_the_impact_table_is_in_g_and_ms():
+def test_the_impact_table_is_in_g_and_ms(sea):
     """``impact_table`` lists each impact's peak in g (the SI peak over 9.80665 m/s²) and
     its duration in ms (seconds × 1000), row for row with the sea state's arrays."""
-    from sms_mj.waves.seastate import sea_state
-
-    s = sea_state("frisc", speed_kn=35.0, hs_m=1.0, duration_s=300.0, seed=3)
-    head, cols = s.impact_table()
+    head, cols = sea.impact_table()
     col = dict(zip(head, cols))
-    assert len(s.peaks) > 3
-    np.testing.assert_allclose(col["peak_g"], np.asarray(s.peaks) / 9.80665, rtol=1e-15)
-    np.testing.assert_allclose(col["duration_ms"], np.asarray(s.durations) * 1000.0, rtol=1e-15)
-    np.testing.assert_array_equal(col["t_impact_s"], s.times)
+    assert len(sea.peaks) > 3
+    np.testing.assert_allclose(col["peak_g"], np.asarray(sea.peaks) / 9.80665, rtol=1e-15)
+    np.testing.assert_allclose(col["duration_ms"], np.asarray(sea.durations) * 1000.0, rtol=1e-15)
+    np.testing.assert_array_equal(col["t_impact_s"], sea.times)
 
 
 def test_a_window_that_starts_in_a_cycles_last_sample_keeps_it():
@@ -64,14 +67,11 @@ def test_deck_record_is_the_train_on_its_sampling_grid():
     np.testing.assert_array_equal(az, pulse_train(t, CYCLES["times"], CYCLES["peaks"], CYCLES["durations"]))
 
 
-def test_the_statistics_give_the_durations_in_ms():
+def test_the_statistics_give_the_durations_in_ms(sea):
     """``to_dict()['duration_ms']``: the median, least and largest pulse duration, in ms
     (the seconds of ``durations`` × 1000), computed here with numpy."""
-    from sms_mj.waves.seastate import sea_state
-
-    s = sea_state("frisc", speed_kn=35.0, hs_m=1.0, duration_s=300.0, seed=3)
-    d = s.to_dict()["duration_ms"]
-    ms = np.asarray(s.durations) * 1000.0
+    d = sea.to_dict()["duration_ms"]
+    ms = np.asarray(sea.durations) * 1000.0
     assert d == {"median": pytest.approx(float(np.median(ms))), "min": pytest.approx(float(ms.min())),
                  "max": pytest.approx(float(ms.max()))}
     assert 10.0 < d["min"] <= d["median"] <= d["max"] < 1000.0
