@@ -2,7 +2,8 @@
 Butterworth: the run outputs at 10 Hz, the peaks of the injury metrics, the impact
 segmentation), causal second-order-section filtering, resampling and index windows.
 
-Neutral: numpy and numba only (scipy is imported by :func:`resample` alone, when it runs),
+Neutral: numpy only (scipy is imported by :func:`resample` alone, when it runs; the
+recurrences are kernels, compiled by numba where the work asks for it, :mod:`sms_mj._kernels`),
 so that the engine, the injury metrics and the waves share it at no start-up cost.
 """
 from __future__ import annotations
@@ -12,9 +13,10 @@ from collections.abc import Iterable, Sequence
 from fractions import Fraction
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
+from sms_mj._kernels import kernel
 from sms_mj.errors import InputError
 
 
@@ -136,8 +138,9 @@ def _sosfiltfilt(sos: np.ndarray, zi: np.ndarray, x: ArrayLike, *, axis: int = 0
         raise ValueError(f"the input along axis {axis} needs more than {edge} samples for the zero-phase filter")
     ext = np.concatenate([2 * x[:1] - x[edge:0:-1], x, 2 * x[-1:] - x[-2:-edge - 2:-1]])
     y = np.ascontiguousarray(ext.reshape(ext.shape[0], -1).T)  # (signals, samples)
-    _sosfilt_zi(sos, y, zi, False)
-    _sosfilt_zi(sos, y, zi, True)
+    run = _kernels.fast(_sosfilt_zi, 2 * y.size * sos.shape[0])
+    run(sos, y, zi, False)
+    run(sos, y, zi, True)
     return np.moveaxis(y.T.reshape(ext.shape)[edge:-edge], 0, axis)
 
 
@@ -146,11 +149,11 @@ def sosfilt(sos: ArrayLike, x: ArrayLike) -> np.ndarray:
     the same direct form II transposed recurrence, compiled.  Returns a new (n,) array."""
     y = np.array(x, dtype=float, ndmin=1).reshape(1, -1)
     sos = np.ascontiguousarray(sos, dtype=float)
-    _sosfilt_zi(sos, y, np.zeros((sos.shape[0], 2)), False)
+    _kernels.fast(_sosfilt_zi, y.size * sos.shape[0])(sos, y, np.zeros((sos.shape[0], 2)), False)
     return y[0]
 
 
-@njit(cache=True)
+@kernel
 def _sosfilt_zi(sos, y, zi, backward):
     """scipy's ``sosfilt`` in place along each row of ``y`` (signals, samples), forward or
     backward, from the initial conditions ``zi`` (sections, 2) scaled by the row's first

@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1] / "sms_mj"
 # rank, its own unit, or a unit of its own group (the units that call each other by design);
 # two units of one rank outside a group do not import each other
 RANK = {
-    "sms_mj": 0, "errors": 0, "_jit": 0, "signal": 0, "records": 0,  # the base: numpy and numba only
+    "sms_mj": 0, "errors": 0, "_jit": 0, "_kernels": 0, "signal": 0, "records": 0,  # the base: numpy (numba where compiled)
     "elements": 1,  # the force laws
     # siblings, none imports another: MuJoCo (the deck, the native callback, stepping, results),
     # the occupant library, the injury metrics (on records), the sea states and pulses

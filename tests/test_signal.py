@@ -89,11 +89,27 @@ def test_windows_from_times():
         windows_from_times(t, [(3.0, 4.0)], label="impacts")
 
 
-def test_imports_only_numpy_and_numba():
-    """The module loads nothing of the project but its errors, and no scipy subpackage nor
-    MuJoCo (numba itself loads scipy's top package only)."""
-    code = ("import sys, sms_mj.signal; print(' '.join(sorted(m for m in sys.modules "
-            "if m.startswith(('sms_mj', 'scipy.signal', 'scipy.stats', 'scipy.linalg', 'scipy.optimize', "
-            "'scipy.interpolate', 'mujoco')))))")
+def test_imports_only_numpy():
+    """The module loads nothing of the project but its errors and the kernel marker, and
+    neither scipy, numba nor MuJoCo; a short low-pass runs in Python without loading numba."""
+    code = ("import sys, numpy as np, sms_mj.signal as s; s.lowpass(np.sin(np.arange(500.0)), fs=1000.0, cutoff_hz=10.0); "
+            "print(' '.join(sorted(m for m in sys.modules "
+            "if m.startswith(('sms_mj', 'scipy', 'numba', 'mujoco')))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.split() == ["sms_mj", "sms_mj.errors", "sms_mj.signal"]
+    assert out.split() == ["sms_mj", "sms_mj._kernels", "sms_mj.errors", "sms_mj.signal"]
+
+
+def test_python_and_compiled_filters_agree():
+    """The recurrence run uncompiled (a short signal in a process without numba) and compiled
+    give the same samples (the same operations in the same order)."""
+    from sms_mj import _kernels
+    from sms_mj.signal import _butter, _sosfilt_zi
+
+    sos, zi = _butter(4, 10.0, 1000.0)
+    y = np.random.default_rng(3).normal(size=(3, 400))
+    py_func = getattr(_sosfilt_zi, "py_func", _sosfilt_zi)
+    a, b = y.copy(), y.copy()
+    py_func(sos, a, zi, True)
+    _kernels.dispatcher(py_func)(sos, b, zi, True)
+    assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
+    assert not np.array_equal(a, y)

@@ -27,9 +27,10 @@ LAWS: dict[LawName, ModuleType] = {
 }
 LAW_BY_ID: dict[int, ModuleType] = {mod.LAW_ID: mod for mod in LAWS.values()}
 NPARAM_MAX = max(len(mod.PARAMS) for mod in LAWS.values())
+NUSER_TENDON = 1 + NPARAM_MAX  # a tendon_user row: the law id and its parameters
 
 __all__ = [
-    "LAWS", "LAW_BY_ID", "NPARAM_MAX", "LawName",
+    "LAWS", "LAW_BY_ID", "NPARAM_MAX", "NUSER_TENDON", "LawName",
     "linear_spring_force", "linear_spring_energy", "bottoming_spring_force",
     "bottoming_spring_energy", "bottoming_spring_stiffness", "bottoming_zone",
     "legacy_bottoming_force", "legacy_bottoming_energy", "legacy_zone", "damper_force",

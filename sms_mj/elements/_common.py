@@ -1,8 +1,10 @@
 """Shared helpers of the element laws: smoothstep polynomials and the vectoriser.
 
-Every law is a scalar ``numba.njit`` kernel.  The same kernel is called by the native
-``mjcb_passive`` callback (``sms_mj.native``) and, through :func:`vectorise`, by the public
-NumPy API and the tests, so each force law exists exactly once.
+Every law is a scalar kernel (:func:`sms_mj._kernels.kernel`: plain Python that numba
+compiles).  The same kernel is called by the native ``mjcb_passive`` callback
+(``sms_mj.engine.native``, compiled), by the Python callback of a short run
+(``sms_mj.engine.passive``, uncompiled) and, through :func:`vectorise`, by the public NumPy
+API and the tests, so each force law exists exactly once.
 """
 from __future__ import annotations
 
@@ -10,25 +12,26 @@ from collections.abc import Callable, Sequence
 from typing import SupportsFloat, cast
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
+from sms_mj._kernels import kernel
 from sms_mj.errors import InputError
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def smoothstep(x):
     """S(x) = 3x² − 2x³ on [0, 1]: S(0)=0, S(1)=1, S'(0)=S'(1)=0 (dimensionless)."""
     return x * x * (3.0 - 2.0 * x)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def smoothstep_int1(x):
     """∫₀ˣ S = x³ − x⁴/2 (so the value at 1 is 1/2)."""
     return x * x * x * (1.0 - 0.5 * x)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def smoothstep_int2(x):
     """∫₀ˣ∫₀ˢ S = x⁴/4 − x⁵/10 (value at 1 is 3/20)."""
     x4 = x * x * x * x
@@ -45,21 +48,26 @@ def vectorise(kernel: Callable[..., float], n_state: int, params: Sequence[str])
     ``state`` are the first ``n_state`` positional arguments (length in m, rate in m/s);
     the parameters follow.  Returns a float64 array of the broadcast shape (a Python float
     for all-scalar input).  The compiled loops are made on the first call (a law that a run
-    only meets through the native callback costs nothing here).
+    only meets through the native callback costs nothing here); a few samples in a process
+    without numba are evaluated by the kernel in Python (:func:`sms_mj._kernels.fast`).
     """
     nargs = n_state + len(params)
 
     def wrapped(*args: ArrayLike) -> Value:
         # scalar parameters are passed as scalars (not broadcast to arrays of the state's size)
         scalar = all(np.ndim(p) == 0 for p in args[n_state:])
-        loop = _make_loop(kernel, nargs, n_arrays=n_state) if scalar else _make_loop(kernel, nargs)
         n_arr = n_state if scalar else len(args)
         arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args[:n_arr]])
         shape = arrays[0].shape
         flat = [np.ascontiguousarray(a).ravel() for a in arrays]
         out = np.empty(flat[0].size)
         # the arguments past n_arr are the parameters, scalars here (np.ndim(p) == 0)
-        loop(out, *flat, *[float(cast(SupportsFloat, p)) for p in args[n_arr:]])
+        rest = [float(cast(SupportsFloat, p)) for p in args[n_arr:]]
+        if _kernels.fast(kernel, out.size) is kernel:  # few samples, numba not loaded: Python
+            columns = [a.tolist() for a in flat]
+            out[:] = [kernel(*row, *rest) for row in zip(*columns)]
+        else:
+            (_make_loop(kernel, nargs, n_arrays=n_state) if scalar else _make_loop(kernel, nargs))(out, *flat, *rest)
         res = out.reshape(shape)
         return float(res) if res.ndim == 0 else res
 

@@ -22,9 +22,9 @@ from __future__ import annotations
 
 from typing import TypedDict, Unpack
 
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import (Value, require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2,
                                      vectorise)
 
@@ -50,7 +50,7 @@ class BottomingParams(_Required, total=False):
     alpha: float
 
 
-@njit(cache=True)
+@kernel
 def _tension(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
     """K(L) = ∫_{L0}^{L} k(s) ds, N (positive in tension)."""
     lrmin = Lmin + dmin * (L0 - Lmin)
@@ -70,7 +70,7 @@ def _tension(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax):
     return k0 * (L - L0)
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha):
     """Elastic force plus the Hunt–Crossley damping of the stops' share, N."""
     ten = _tension(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax)
@@ -79,7 +79,7 @@ def force_kernel(L, Ldot, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha):
     return -ten - alpha * Ldot * abs(ten - k0 * (L - L0))
 
 
-@njit(cache=True)
+@kernel
 def stiffness_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha=0.0):
     lrmin = Lmin + dmin * (L0 - Lmin)
     lrmax = Lmax - dmax * (Lmax - L0)
@@ -94,7 +94,7 @@ def stiffness_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha=0.0):
     return k0
 
 
-@njit(cache=True)
+@kernel
 def energy_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha=0.0):
     lrmin = Lmin + dmin * (L0 - Lmin)
     lrmax = Lmax - dmax * (Lmax - L0)
@@ -125,7 +125,7 @@ def energy_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha=0.0):
     return 0.5 * k0 * d * d
 
 
-@njit(cache=True)
+@kernel
 def zone_kernel(L, k0, L0, Lmin, Lmax, dmin, dmax, kmin, kmax, alpha=0.0):
     """0 linear, 1 transition zone, 2 hard zone (bottomed); sign: − short end, + long end."""
     lrmin = Lmin + dmin * (L0 - Lmin)

@@ -18,9 +18,9 @@ Units: L, L0, δ_ref, δ_s in m; k, k_s in N/m; c in N·s/m; F in N.  Properties
 """
 from __future__ import annotations
 
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import Value, require, require_finite, vectorise
 
 LAW_ID = 6
@@ -29,7 +29,7 @@ OPTIONAL_DEFAULTS = {"delta_stop": 0.0, "k_stop": 0.0, "delta_on": 0.0}
 RATE_STIFFENED = True  # the tangent stiffness grows with the closing rate: probe it at every sample
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _ramp(x, w):
     if x <= 0.0:
         return 0.0
@@ -38,7 +38,7 @@ def _ramp(x, w):
     return x - 0.5 * w
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _ramp_int(x, w):
     """∫₀ˣ R(s; w) ds."""
     if x <= 0.0:
@@ -48,7 +48,7 @@ def _ramp_int(x, w):
     return 0.5 * x * x - 0.5 * w * x + w * w / 6.0
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, k, c, L0, dref, side, dstop, kstop, don):
     d = side * (L0 - L)
     if d <= 0.0:
@@ -60,7 +60,7 @@ def force_kernel(L, Ldot, k, c, L0, dref, side, dstop, kstop, don):
     return side * p
 
 
-@njit(cache=True)
+@kernel
 def energy_kernel(L, k, c, L0, dref, side, dstop, kstop, don):
     d = side * (L0 - L)
     if d <= 0.0:

@@ -11,16 +11,16 @@ Units: L̇ in m/s; c in N·s/m; F in N.
 """
 from __future__ import annotations
 
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import Value, require, require_finite, vectorise
 
 LAW_ID = 4
 PARAMS = ("c",)
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, c):
     return -c * Ldot
 

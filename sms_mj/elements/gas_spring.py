@@ -27,12 +27,14 @@ from __future__ import annotations
 
 import functools
 import math
+import sys
 from typing import Literal, NotRequired, TypedDict, Unpack
 
 import numpy as np
-from numba import njit, vectorize
 from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import (Value, require, require_finite, smoothstep, smoothstep_int1, smoothstep_int2,
                                      vectorise)
 from sms_mj.errors import InputError
@@ -69,7 +71,7 @@ class GasSpringParams(TypedDict):
     p_atm: NotRequired[float]
 
 
-@njit(cache=True)
+@kernel
 def _charge(p0, s, gamma, p_amb, L_dead, L_rest):
     """(P_c Pa, l_top m): absolute top pressure of the adiabatic law and the top gas column."""
     ltop = s + L_dead
@@ -79,7 +81,7 @@ def _charge(p0, s, gamma, p_amb, L_dead, L_rest):
     return pc, ltop
 
 
-@njit(cache=True)
+@kernel
 def _gas(Ls, p0, A0, s, gamma, delta, p_amb, L_dead, L_rest):
     """(F_gas, dF_gas/dL_s) of the gas alone, N and N/m."""
     pc, ltop = _charge(p0, s, gamma, p_amb, L_dead, L_rest)
@@ -107,7 +109,7 @@ def _gas(Ls, p0, A0, s, gamma, delta, p_amb, L_dead, L_rest):
     return f1 * h00 + w * m1 * h10, (f1 * dh00 + w * m1 * dh10) / w
 
 
-@njit(cache=True)
+@kernel
 def _gas_work(Ls, p0, A0, s, gamma, delta, p_amb, L_dead, L_rest):
     """A(L_s) = ∫_{L₋}^{L_s} F_gas, J."""
     pc, ltop = _charge(p0, s, gamma, p_amb, L_dead, L_rest)
@@ -131,7 +133,7 @@ def _gas_work(Ls, p0, A0, s, gamma, delta, p_amb, L_dead, L_rest):
     return w * (f1 * H00 + w * m1 * H10)
 
 
-@njit(cache=True)
+@kernel
 def _stop(Lg, Lgmax, k_stop, delta_stop):
     """(F_stop, dF_stop/dL_g) of the extension stop."""
     if Lg <= Lgmax:
@@ -143,7 +145,7 @@ def _stop(Lg, Lgmax, k_stop, delta_stop):
     return -k_stop * b * smoothstep_int1(z), -k_stop * smoothstep(z)
 
 
-@njit(cache=True)
+@kernel
 def _stop_energy(Lg, Lgmax, k_stop, delta_stop):
     if Lg <= Lgmax:
         return 0.0
@@ -155,7 +157,7 @@ def _stop_energy(Lg, Lgmax, k_stop, delta_stop):
     return k_stop * b * b * smoothstep_int2(z)
 
 
-@njit(cache=True)
+@kernel
 def _bump(Ls, Lb, kb):
     """(F_bump, dF_bump/dL_s) of the compression bumper (B.1), N and N/m; zero without one."""
     if Ls >= Lb or Lb <= 0.0:
@@ -166,7 +168,7 @@ def _bump(Ls, Lb, kb):
     return kb * Lb * smoothstep_int1(z), -kb * smoothstep(z)
 
 
-@njit(cache=True)
+@kernel
 def _bump_energy(Ls, Lb, kb):
     """U_bump = ∫_{L_s}^{L_bump} F_bump, J."""
     if Ls >= Lb or Lb <= 0.0:
@@ -178,7 +180,7 @@ def _bump_energy(Ls, Lb, kb):
     return kb * Lb * Lb * smoothstep_int2(z)
 
 
-@njit(cache=True)
+@kernel
 def cylinder_force(Lg, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, pa, Ld, Lr, Lb, kb):
     """(F_g, dF_g/dL_g) of the gas cylinder without series coil (gas, extension stop, bumper)."""
     ls = Lg - Lpr - Lbr
@@ -190,7 +192,7 @@ def cylinder_force(Lg, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, pa
     return fg + fs, dfg + dfs
 
 
-@njit(cache=True)
+@kernel
 def _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser, pa, Ld, Lr, Lb, kb):
     """Solve the series coil: returns (F, L_g)."""
     base = L - L_ser
@@ -232,7 +234,7 @@ def _series_split(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_se
     return f, base + f / k_ser
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser, pa, Ld, Lr,
                  Lb, kb, ab):
     """Element force, N: the elastic law plus the bumper's Hunt–Crossley damping (B.2)."""
@@ -247,7 +249,7 @@ def force_kernel(L, Ldot, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop,
     return f
 
 
-@njit(cache=True)
+@kernel
 def energy_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser, pa, Ld, Lr,
                   Lb, kb, ab=0.0):
     if k_ser > 0.0:
@@ -266,7 +268,7 @@ def energy_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_se
     return u
 
 
-@njit(cache=True)
+@kernel
 def stiffness_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser, pa, Ld, Lr,
                      Lb, kb, ab=0.0):
     """Tangent stiffness −dF/dL of the elastic law, N/m."""
@@ -282,7 +284,7 @@ def stiffness_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k
     return kg
 
 
-@njit(cache=True)
+@kernel
 def zone_kernel(L, p0, A0, s, Lpr, Lbr, gamma, delta, k_stop, delta_stop, k_ser, L_ser, pa, Ld, Lr,
                 Lb, kb, ab=0.0):
     """0 gas, 1 top transition, 2 on the extension stop; −2 below max(10 % of the stroke, L_bump)."""
@@ -312,6 +314,9 @@ def _bump_scalar(ls, Lb, kb):
 def _bump_loop():
     """The bumper's elastic force as a float64 ufunc of (ls, Lb, kb), compiled (or loaded from
     numba's cache) on first use."""
+    from numba import vectorize
+
+    _kernels.compile_module(sys.modules[__name__])  # _bump compiled, for the ufunc to call
     return vectorize(["float64(float64, float64, float64)"], cache=True)(_bump_scalar)
 
 

@@ -14,34 +14,34 @@ law is not conservative.  Units: m, N/m, N.
 """
 from __future__ import annotations
 
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import Value, require, require_finite, vectorise
 
 LAW_ID = 3
 PARAMS = ("k0", "L0", "L_min", "L_max", "factor")
 
 
-@njit(cache=True)
+@kernel
 def stiffness_kernel(L, k0, L0, Lmin, Lmax, factor):
     if L > Lmax or L < Lmin:
         return factor * k0
     return k0
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, k0, L0, Lmin, Lmax, factor):
     return -stiffness_kernel(L, k0, L0, Lmin, Lmax, factor) * (L - L0)
 
 
-@njit(cache=True)
+@kernel
 def energy_kernel(L, k0, L0, Lmin, Lmax, factor):
     d = L - L0
     return 0.5 * stiffness_kernel(L, k0, L0, Lmin, Lmax, factor) * d * d
 
 
-@njit(cache=True)
+@kernel
 def zone_kernel(L, k0, L0, Lmin, Lmax, factor):
     if L < Lmin:
         return -2.0

@@ -9,27 +9,27 @@ Units: L, L0 in m; k in N/m; F in N; U in J.
 """
 from __future__ import annotations
 
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj._kernels import kernel
 from sms_mj.elements._common import Value, require, require_finite, vectorise
 
 LAW_ID = 1
 PARAMS = ("k", "L0")
 
 
-@njit(cache=True)
+@kernel
 def force_kernel(L, Ldot, k, L0):
     return -k * (L - L0)
 
 
-@njit(cache=True)
+@kernel
 def energy_kernel(L, k, L0):
     d = L - L0
     return 0.5 * k * d * d
 
 
-@njit(cache=True)
+@kernel
 def stiffness_kernel(L, k, L0):
     return k
 

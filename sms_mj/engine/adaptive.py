@@ -26,16 +26,18 @@ from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
 from sms_mj._jit import generated
+from sms_mj._kernels import kernel
 from sms_mj.engine import timestep as _timestep
+from sms_mj.engine.timestep import tangent_stiffness  # noqa: F401  (part of this module's API)
 from sms_mj.engine.plan import EQ_TC_SMALL
 
 if TYPE_CHECKING:
     from sms_mj.engine.physics import SeatPhysics
-    from sms_mj.models.base import Element, SeatModel
+    from sms_mj.models.base import SeatModel
 
 LARGE_CHUNK_S = 0.25  # s: the optimistic chunk at the large step
 STOP_EVERY_S = 0.05  # s: the cadence of the stop check (on the samples within a chunk)
@@ -58,35 +60,7 @@ def _level(h: float, h_small: float, h_large: float) -> float:
     return max(h_small, h_large / 2 ** k)
 
 
-_LOOPS: dict[tuple[Any, int], Callable[..., Any]] = {}
-
-
-def _stiffness_loop(kernel: Callable[..., float], nparams: int) -> Callable[..., Any]:
-    """A compiled loop out[i] = |F(L_i + e) − F(L_i − e)|/(2e), e = eps·max(1, |L_i|), over the
-    law's own scalar kernel (the one the native callback calls) with scalar parameters."""
-    key = (kernel, nparams)
-    if key not in _LOOPS:
-        ps = ", ".join(f"p{i}" for i in range(nparams))
-        src = (f"def loop(out, L, V, eps, {ps}):\n"
-               f"    for i in range(out.size):\n"
-               f"        e = eps * max(1.0, abs(L[i]))\n"
-               f"        out[i] = abs(kernel(L[i] + e, V[i], {ps}) - kernel(L[i] - e, V[i], {ps})) / (2.0 * e)\n")
-        _LOOPS[key] = generated("loop", src, {"kernel": kernel})
-    return _LOOPS[key]
-
-
-def tangent_stiffness(el: Element, L: ArrayLike, V: ArrayLike, eps: float = 1e-7) -> np.ndarray:
-    """dF/dL of element ``el`` at lengths ``L`` (m) and rates ``V`` (m/s), N/m, shape of L
-    (central difference of the law itself; a force jump within ±eps gives a huge value)."""
-    L = np.ascontiguousarray(L, dtype=np.float64)
-    V = np.array(np.broadcast_to(V, L.shape), dtype=np.float64)  # a writeable copy
-    p = el.param_tuple()
-    out = np.empty(L.size)
-    _stiffness_loop(el.module.force_kernel, len(p))(out, L.ravel(), V.ravel(), eps, *p)
-    return out.reshape(L.shape)
-
-
-_ALLOW: dict[tuple[Any, Any, int], Callable[..., float]] = {}
+_ALLOW: dict[tuple[Any, Any, int, bool], Callable[..., float]] = {}
 
 
 def _allow_kernel(kernel: Callable[..., float], zone_kernel: Callable[..., float] | None,
@@ -96,7 +70,7 @@ def _allow_kernel(kernel: Callable[..., float], zone_kernel: Callable[..., float
     :func:`needed_step`, over the law's own scalar kernels), at least h_small; with a
     ``zone_kernel`` (given for a law whose force jumps) any zone change within the reach
     allows only h_small."""
-    key = (kernel, zone_kernel, nparams)
+    key = (kernel, zone_kernel, nparams, _kernels.numba_loaded())
     if key not in _ALLOW:
         ps = ", ".join(f"p{i}" for i in range(nparams))
         zone = zone_kernel is not None
@@ -125,7 +99,7 @@ def _allow_kernel(kernel: Callable[..., float], zone_kernel: Callable[..., float
     return _ALLOW[key]
 
 
-_SCANS: dict[tuple[tuple[Any, ...], tuple[int, ...]], Callable[..., tuple[int, float, float]]] = {}
+_SCANS: dict[tuple[tuple[Any, ...], tuple[int, ...], bool], Callable[..., tuple[int, float, float]]] = {}
 
 
 def _scan_kernel(allows: Sequence[Callable[..., float]],
@@ -138,7 +112,7 @@ def _scan_kernel(allows: Sequence[Callable[..., float]],
     and the step the last row allows at the reach of ``top_new`` and at most ``top_new``.
     sens: (n, nsensordata); il, ir: (n_springs,) the columns of their lengths and rates; me:
     (n_springs,) their constrained masses, kg."""
-    key = (tuple(allows), tuple(nparams))
+    key = (tuple(allows), tuple(nparams), _kernels.numba_loaded())
     if key not in _SCANS:
         args = [", ".join(f"p{k}_{i}" for i in range(n)) for k, n in enumerate(nparams)]
         head = "".join(f", {a}" for a in args if a)
@@ -599,12 +573,12 @@ class Spline:
             cuts += sorted({int(j) for j in i[near] if 0 < j < t.size - 1})
         cuts.append(t.size - 1)
         self._c = np.empty((self.k, t.size - 1, 4))
-        _pieces(t, y, np.asarray(cuts, dtype=np.int64), self._c)
+        _kernels.fast(_pieces, 8 * y.size)(t, y, np.asarray(cuts, dtype=np.int64), self._c)
 
     def _located(self) -> tuple[np.ndarray, np.ndarray]:
         if self._piece is None or self._dx is None:
             self._piece, self._dx = np.empty(self.n, dtype=np.int64), np.empty(self.n)
-            _locate(self._t, self.h, self._piece, self._dx)
+            _kernels.fast(_locate, self.n)(self._t, self.h, self._piece, self._dx)
         return self._piece, self._dx
 
     def columns(self, lo: int, hi: int, n: int | None = None) -> np.ndarray:
@@ -616,7 +590,7 @@ class Spline:
             out[:] = self._first[:, lo:hi]
             return out
         piece, dx = self._located()
-        _eval_uniform(self._c[lo:hi], piece[:n], dx[:n], out)
+        _kernels.fast(_eval_uniform, out.size)(self._c[lo:hi], piece[:n], dx[:n], out)
         return out
 
     def rows(self, lo: int, hi: int, idx: ArrayLike) -> np.ndarray:
@@ -626,11 +600,11 @@ class Spline:
             return np.repeat(self._first[:, lo:hi], idx.size, axis=0)
         piece, dx = self._located()
         out = np.empty((idx.size, hi - lo), order="F")
-        _eval_uniform(self._c[lo:hi], piece[idx], dx[idx], out)
+        _kernels.fast(_eval_uniform, out.size)(self._c[lo:hi], piece[idx], dx[idx], out)
         return out
 
 
-@njit(cache=True)
+@kernel
 def _pieces(t, y, cuts, c):
     """Fill ``c`` (k, N−1, 4) with the ``PPoly`` coefficients (per column and piece, highest
     power first) of the not-a-knot cubic spline through (t, y) on each stretch
@@ -702,7 +676,7 @@ def _pieces(t, y, cuts, c):
                 c[j, a + i, 3] = y[a + i, j]
 
 
-@njit(cache=True)
+@kernel
 def _locate(x, h, piece, dx):
     """For the grid g = i·h, i = 0 … len(piece)−1: the piece j of breakpoints ``x`` (N,) that
     holds g (x_j ≤ g < x_{j+1}; points past x[-1] in the last piece, as ``PPoly`` does), into
@@ -717,7 +691,7 @@ def _locate(x, h, piece, dx):
         dx[i] = g - x[j]
 
 
-@njit(cache=True)
+@kernel
 def _eval_uniform(c, piece, dxs, out):
     """out[i] = the piecewise cubic (coefficients ``c`` (k, N−1, 4), scipy's ``PPoly``
     coefficients per column: on piece j column q is Σ_m c[q, j, m]·dx^(3−m)) at the point

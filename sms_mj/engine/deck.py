@@ -24,9 +24,10 @@ from pathlib import Path
 from typing import Any, Literal, Union
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
+from sms_mj._kernels import kernel
 from sms_mj import G
 from sms_mj.errors import InputError
 
@@ -147,7 +148,7 @@ class DeckExcitation:
         packed = self.pack()
         t = np.atleast_1d(np.asarray(t, dtype=float))
         out = np.empty((t.size, 5))
-        _deck_many(packed, t, out)
+        _kernels.fast(_deck_many, 20 * t.size)(packed, t, out)
         return dict(ax=out[:, 0], az=out[:, 1], pitch_acc=out[:, 2], pitch_rate=out[:, 3], pitch=out[:, 4])
 
     def deck_velocity(self, t: ArrayLike) -> np.ndarray:
@@ -334,7 +335,7 @@ def drop_test_deck(pulse: HalfSine) -> DeckExcitation:
 
 # ---- native evaluator (shared by the passive callback and DeckExcitation.evaluate) -----------
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _half_sine(peak, dur, start, t):
     tau = t - start
     if tau < 0.0 or tau > dur:
@@ -342,7 +343,7 @@ def _half_sine(peak, dur, start, t):
     return peak * math.sin(math.pi * tau / dur)
 
 
-@njit(cache=True)
+@kernel
 def _find(tg, n, t):
     lo, hi = 0, n - 1
     while hi - lo > 1:
@@ -354,7 +355,7 @@ def _find(tg, n, t):
     return lo
 
 
-@njit(cache=True)
+@kernel
 def deck_state(num, t):
     """(ax, az, pitch_acc, pitch_rate, pitch) at time t from a packed block ``num``."""
     res = np.zeros(5)
@@ -362,7 +363,7 @@ def deck_state(num, t):
     return res
 
 
-@njit(cache=True, inline="always")
+@kernel(inline=True)
 def _state_into(num, t, res, guess):
     """Write the deck state at time t into ``res`` (5,), zero beforehand; returns the sample
     interval k used.  guess: the interval of an earlier, smaller t (walked forward from), or
@@ -425,7 +426,7 @@ def _state_into(num, t, res, guess):
     return k
 
 
-@njit(cache=True)
+@kernel
 def _deck_many(num, t, out):
     """out[i] = the deck state at t[i] (a walk through the samples where t increases)."""
     k = -1

@@ -29,11 +29,13 @@ from numba import carray, cfunc, njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-from sms_mj import _jit
-from sms_mj.engine import deck as _deck
+from sms_mj import _jit, _kernels
 from sms_mj.elements import bottoming_spring, contact, damper, gas_spring, legacy_bottoming, linear_spring
+from sms_mj.engine import deck as _deck
 
-NUSER_TENDON = 18  # a tendon_user row: the law id and its parameters (the gas spring has 17, the most)
+for _module in (linear_spring, bottoming_spring, legacy_bottoming, damper, gas_spring, contact, _deck):
+    _kernels.compile_module(_module)  # the kernels the callback calls, compiled (sms_mj._kernels)
+
 
 _MODEL_SIZES = ("nv", "nbody", "ntendon", "nnumeric", "nuser_tendon")
 _MODEL_PTRS = ("tendon_user", "numeric_data", "ten_J_rownnz", "ten_J_rowadr", "ten_J_colind",

@@ -7,17 +7,19 @@ from typing import TYPE_CHECKING, Any
 import mujoco
 import numpy as np
 
-from sms_mj.engine import native
+from sms_mj.engine import passive
 
 if TYPE_CHECKING:
     from sms_mj.models.base import SeatModel
 
 
 class SeatPhysics:
-    """Named access to a seat's state.  ``model``: :class:`SeatModel`; ``m``, ``d``: MuJoCo."""
+    """Named access to a seat's state.  ``model``: :class:`SeatModel`; ``m``, ``d``: MuJoCo;
+    ``python_passive``: install the Python passive callback (True) or the native one (False);
+    None (default) keeps the Python one where a run installed it (:func:`passive.install`)."""
 
-    def __init__(self, model: SeatModel, m: Any, d: Any = None) -> None:
-        native.install()
+    def __init__(self, model: SeatModel, m: Any, d: Any = None, *, python_passive: bool | None = None) -> None:
+        passive.install(python=python_passive)
         self.model = model
         self.m = m
         self.d = d if d is not None else mujoco.MjData(m)

@@ -36,8 +36,6 @@ def static_equilibrium(model: SeatModel, *, with_loads: bool = False,
     constraints' time constant, s (None: the model's, clamped by MuJoCo to 2·step).  Returns
     qpos, shape (nq,).
     """
-    from scipy import optimize
-
     m = model.compile(dt=dt)
     _set_eq_tc(m, eq_tc)
     ph = SeatPhysics(model, m)
@@ -62,10 +60,14 @@ def static_equilibrium(model: SeatModel, *, with_loads: bool = False,
         mujoco.mj_forward(m, d)
         return d.qacc.copy()
 
-    scale = max(1.0, float(np.max(np.abs(resid(q)))))
+    r0 = resid(q)
+    scale = max(1.0, float(np.max(np.abs(r0))))
     # the residual cannot fall below the closures' noise floor: a 1e-12 m violation through an
     # equality of time constant tc = 2·dt (clamped) shows as (1/tc)²·1e-12 m/s² of acceleration
     tol = 1e-7 * scale + (1.0 / (2.0 * m.opt.timestep)) ** 2 * REST_POSITION_NOISE * (m.neq > 0)
+    if np.all(np.isfinite(r0)) and np.max(np.abs(r0), initial=0.0) <= 1e-3 * tol:
+        return q  # at rest already (a model built at its equilibrium): nothing to solve
+    from scipy import optimize
     sol = optimize.root(resid, q, method="hybr", options=dict(xtol=1e-13))
     r = resid(sol.x)
     if not np.all(np.isfinite(r)) or np.max(np.abs(r)) > tol:

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 from numpy.typing import ArrayLike
 
-from sms_mj.engine import messages
+from sms_mj.engine import messages, passive
 from sms_mj.engine import timestep as _timestep
 from sms_mj.engine.deck import DeckExcitation
 from sms_mj.engine.physics import SeatPhysics, absolute_acceleration
@@ -145,10 +145,14 @@ def simulate(model: SeatModel, deck: DeckExcitation | None = None, *, duration: 
     integ = cast(_timestep.IntegratorName, integ)
     m = compiled_for(model, deck, integ, compiled_cache)
     memo = _memo(compiled_cache, integ) if initial_qpos is None else {}
-    ph = memo.get("physics") or SeatPhysics(model, m)
+    # the Python passive callback where even 1 ms steps make a short run (sms_mj.engine.passive)
+    light = passive.choose(m, duration / 1e-3, integ)
+    ph = memo.get("physics") or SeatPhysics(model, m, python_passive=light)
     memo["physics"] = ph
+    passive.install(python=light)
     p = plan_steps(model, m, ph, deck, dt=dt, integ=integ, start=start, initial_qpos=initial_qpos,
                    stepping=stepping, loads=loads, memo=memo)
+    passive.install(python=light and passive.choose(m, duration / p.h, integ))  # at most this many steps
     check_work(model, m, duration=duration, h=p.h, record_bodies=record_bodies, allow_large=allow_large)
     n_warned = messages.count()
     if p.h_large is not None:

@@ -29,15 +29,18 @@ force jumps.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from sms_mj import _kernels
 from sms_mj.errors import InputError
 
 if TYPE_CHECKING:
     from sms_mj.engine.physics import SeatPhysics
-    from sms_mj.models.base import SeatModel
+    from sms_mj.models.base import Element, SeatModel
 
 IntegratorName = Literal["RK4", "EULER", "IMPLICITFAST", "IMPLICIT"]  # the keys of STABLE (upper case)
 Integrator = Literal["RK4", "euler", "implicitfast", "implicit"] | IntegratorName  # as a caller names it (any case)
@@ -178,12 +181,47 @@ def stable_suggestion(limit: float, w: float, digits: int = 3) -> float:
     return float(f"{n * e:.{digits}g}")
 
 
+_LOOPS: dict[tuple[Any, int], Callable[..., Any]] = {}
+
+
+def _stiffness_loop(kernel: Callable[..., float], nparams: int) -> Callable[..., Any]:
+    """A compiled loop out[i] = |F(L_i + e) − F(L_i − e)|/(2e), e = eps·max(1, |L_i|), over the
+    law's own scalar kernel (the one the native callback calls) with scalar parameters."""
+    key = (kernel, nparams)
+    if key not in _LOOPS:
+        ps = ", ".join(f"p{i}" for i in range(nparams))
+        src = (f"def loop(out, L, V, eps, {ps}):\n"
+               f"    for i in range(out.size):\n"
+               f"        e = eps * max(1.0, abs(L[i]))\n"
+               f"        out[i] = abs(kernel(L[i] + e, V[i], {ps}) - kernel(L[i] - e, V[i], {ps})) / (2.0 * e)\n")
+        from sms_mj._jit import generated
+
+        _LOOPS[key] = generated("loop", src, {"kernel": kernel})
+    return _LOOPS[key]
+
+
+def tangent_stiffness(el: Element, L: ArrayLike, V: ArrayLike, eps: float = 1e-7) -> np.ndarray:
+    """dF/dL of element ``el`` at lengths ``L`` (m) and rates ``V`` (m/s), N/m, shape of L
+    (central difference of the law itself; a force jump within ±eps gives a huge value)."""
+    L = np.ascontiguousarray(L, dtype=np.float64)
+    V = np.array(np.broadcast_to(V, L.shape), dtype=np.float64)  # a writeable copy
+    p = el.param_tuple()
+    out = np.empty(L.size)
+    kernel = el.module.force_kernel
+    if _kernels.fast(kernel, 2 * L.size) is kernel:  # a few lengths, numba not loaded: in Python
+        for i, (x, v) in enumerate(zip(L.ravel().tolist(), V.ravel().tolist())):
+            e = eps * max(1.0, abs(x))
+            out[i] = abs(kernel(x + e, v, *p) - kernel(x - e, v, *p)) / (2.0 * e)
+    else:
+        _stiffness_loop(kernel, len(p))(out, L.ravel(), V.ravel(), eps, *p)
+    return out.reshape(L.shape)
+
+
+
 def rates(model: SeatModel, physics: SeatPhysics, meff: np.ndarray) -> tuple[float, float, float]:
     """(λ_d 1/s, ω_j rad/s, ω_rest rad/s): the largest damper rate c/m_c, the joints' own
     springs' frequency and the springs' frequency at the starting (rest) state, the rates
     that bound :func:`large_step` and :func:`quiet_step`."""
-    from sms_mj.engine.adaptive import tangent_stiffness
-
     lam_d = 0.0
     for el, me in zip(model.elements, meff):
         if not el.is_spring and np.isfinite(me):

@@ -23,10 +23,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from sms_mj.engine import deck as _deck
+from sms_mj.engine import passive as _passive
 from sms_mj.engine import messages as _messages  # noqa: F401  (MuJoCo's warnings kept, no MUJOCO_LOG.TXT)
-from sms_mj.elements import LAWS, LawName
+from sms_mj.elements import LAWS, NUSER_TENDON, LawName
 from sms_mj.elements._common import Value
-from sms_mj.engine.native import NUSER_TENDON
 from sms_mj.errors import InputError
 
 HINGE = mujoco.mjtJoint.mjJNT_HINGE
@@ -203,7 +203,9 @@ class SeatModel:
     def compile(self, *, deck: _deck.DeckExcitation | None = None, dt: float = 1e-3, integrator: Integrator = "RK4",
                 numeric_size: int = 0) -> mujoco.MjModel:
         """Compiled ``MjModel`` for this description and deck excitation."""
-        return self.spec(deck=deck, dt=dt, integrator=integrator, numeric_size=numeric_size).compile()
+        spec = self.spec(deck=deck, dt=dt, integrator=integrator, numeric_size=numeric_size)
+        with _passive.compiling():
+            return spec.compile()
 
     def deck_block(self, deck: _deck.DeckExcitation | None = None) -> np.ndarray:
         """The ``sms_mj`` numeric block of ``deck`` for this model (its own gravity), (k,)."""

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import mujoco
 import numpy as np
 
-from sms_mj.engine.native import NUSER_TENDON
+from sms_mj.elements import NUSER_TENDON
 from sms_mj.models.base import CAPSULE, HINGE, SLIDE, SPHERE, SeatModel, inertial, visual_geom
 
 if TYPE_CHECKING:
