@@ -9,9 +9,9 @@ round so that a busy machine slows them alike:
 - ``floor``: ``python -c "import numpy, mujoco"``, what it is compared with;
 - ``help``: ``sms-mj --help``;
 - ``jit_floor`` (for reading the ratio, not in it): numpy, MuJoCo and scipy.optimize imported
-  and one cached numba function called: the third-party work that the simulation's path
-  cannot skip (numba's first call loads its CPU target, which imports scipy.linalg; the
-  static equilibrium is scipy's ``root``).
+  and one cached numba function called: what a run costs that loads numba (numba's first
+  call loads its CPU target, which imports scipy.linalg) and scipy's solvers.  The
+  simulation's short run loads neither (``sms_mj._kernels``, ``sms_mj.engine.passive``).
 
 The children keep their bytecode in a temporary folder (``PYTHONPYCACHEPREFIX``), as an
 installed package does, whatever ``PYTHONDONTWRITEBYTECODE`` says.  One warm-up round (it
@@ -73,7 +73,7 @@ def main():
     best = {k: min(v) for k, v in times.items()}
     for k, v in times.items():
         print(f"{k}: min {best[k]:.3f} s CPU (median {statistics.median(v):.3f}, max {max(v):.3f}) of {ROUNDS} runs")
-    print(f"jit_floor / floor = {best['jit_floor'] / best['floor']:.2f} (the least a numba-and-scipy path can cost)")
+    print(f"jit_floor / floor = {best['jit_floor'] / best['floor']:.2f} (what a path that loads numba and scipy costs)")
     print(f"startup_ratio={best['simulate'] / best['floor']:.2f} help_cpu_s={best['help']:.3f}")
 
 

@@ -299,10 +299,12 @@ def simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutpu
 
 
 def _simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutput:
+    from sms_mj.engine import passive
     from sms_mj.engine.deck import DeckExcitation
     from sms_mj.injury import dri as dri_mod
     from sms_mj.engine.simulate import simulate
 
+    passive.install(python=False)  # a sweep's runs add up: the native callback, whatever one run's length
     t_run = time.perf_counter()
     source = deck_source(spec, run)
     times, durs = source.times, source.durations

@@ -20,7 +20,7 @@ import pytest
 from fem_reference.elements import gas_spring as fem_gas
 from sms_mj.elements import LAWS
 from sms_mj.elements import gas_spring as gs
-from sms_mj.engine.native import NUSER_TENDON
+from sms_mj.elements import NUSER_TENDON
 
 # seat A's strut (table 5.4) at the 100 % setting with 70 kg, and its library bumper
 STRUT = dict(p0=829147.0, A0=0.001963, stroke=0.071, L_pr=0.233, gamma=1.4, delta=0.05, k_stop=3.6e5, delta_stop=0.05)
