@@ -141,7 +141,7 @@ def _scan_kernel(allows: Sequence[Callable[..., float]],
 class _Checked:
     """The springs a run must check, prepared once: (index, compiled allow function,
     parameters, m_eff); springs without zones whose largest stiffness allows h_large
-    everywhere, and dampers, are left out (a law with zones can stiffen past its
+    everywhere (at HOT; an occupant's linear link at LINEAR_HOT), and dampers, are left out (a law with zones can stiffen past its
     ``max_stiffness``: a gas spring beyond 10 % of its stroke)."""
 
     def __init__(self, model: SeatModel, meff: np.ndarray, h_large: float) -> None:
@@ -155,7 +155,8 @@ class _Checked:
             # only a law without zones is bounded by its max_stiffness (a gas spring stiffens
             # without bound past its bottoming zone)
             rated = getattr(el.module, "RATE_STIFFENED", False)  # stiffer with the rate: probe it always
-            if not (jumps or zoned or rated) and el.max_stiffness() <= meff[i] * (acc / h_large) ** 2:
+            bound = _timestep.LINEAR_HOT if _timestep.is_linear(model, el) else acc
+            if not (jumps or zoned or rated) and el.max_stiffness() <= meff[i] * (bound / h_large) ** 2 * (1 + 1e-9):
                 continue
             zk = zoned if jumps else None  # zone crossings force h_small only where the force jumps
             p = el.param_tuple()

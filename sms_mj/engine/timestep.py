@@ -16,10 +16,14 @@ The adaptive path (:mod:`sms_mj.engine.adaptive`) measures each spring on its co
 effective mass m_c = 1/(J N (Nᵀ M N)⁻¹ Nᵀ Jᵀ) at the rest state, N the motions the closures
 allow.  While the deck moves its ceiling is the large step (:func:`large_step`)
 
-    h_L = min(LARGE_MAX, DAMP_ACCURATE/λ_d, ACCURATE/ω_j, HOT/(REST_MARGIN·ω_rest), feature/FEATURE_STEPS),
+    h_L = min(LARGE_MAX, DAMP_ACCURATE/λ_d, ACCURATE/ω_j, HOT/(REST_MARGIN·ω_rest),
+              LINEAR_HOT/ω_lin, feature/FEATURE_STEPS),
 
-λ_d the largest damper rate c/m_c, ω_j the joints' springs, ω_rest = max √(k(L_0)/m_c) over
-the springs at rest; it is taken only where h_L > LARGE_GAIN·h_S.  Once the deck is quiet for
+λ_d the largest decay rate (a damper's c/m_c, or the linearised system's fastest overdamped
+mode where that is faster), ω_j the joints' springs, ω_rest = max √(k(L_0)/m_c) over the
+springs at rest, ω_lin the same over a segmented occupant's linear links (which never turn
+hot; the other springs' ω_rest leaves them out);
+it is taken only where h_L > LARGE_GAIN·h_S.  Once the deck is quiet for
 good the ceiling is h_Q = h_L·2^j ≤ min(QUIET_MAX, the same bounds without the input's)
 (:func:`quiet_step`).  The bound that decides each step: at a sample (L, V) a spring allows
 HOT·√(m_c/k), k its largest tangent stiffness at five probes in L ± 2|V|h, and only h_S where
@@ -53,6 +57,11 @@ DAMP_ACCURATE = 2.0  # h·λ bound of a damper's rate c/m_eff on the large step 
 FEATURE_STEPS = 50  # large steps per shortest input feature
 REST_MARGIN = 1.4  # h_L·ω_rest ≤ 0.3/REST_MARGIN: the rest state's springs leave room before a sample is hot (a speed knob: HOT decides)
 HOT = 0.3  # h·ω bound of a spring's tangent stiffness on its constrained mass, on an adaptive step (the detector)
+# h·ω bound of a segmented occupant's linear links on the large step (their modes are the
+# published model's, damped: ζ 0.19 at 41 Hz, the others overdamped): RK4 at h·ω = 0.6 keeps
+# |R| = 0.9997 (0.03 % of amplitude a step) and the frequency within 0.1 %; a linear spring
+# never turns hot, so it needs no REST_MARGIN.  The seat's own springs keep HOT/REST_MARGIN.
+LINEAR_HOT = 0.6
 LARGE_GAIN = 1.5  # the adaptive path is taken only where h_L > LARGE_GAIN·h_S
 
 
@@ -218,31 +227,87 @@ def tangent_stiffness(el: Element, L: ArrayLike, V: ArrayLike, eps: float = 1e-7
 
 
 
-def rates(model: SeatModel, physics: SeatPhysics, meff: np.ndarray) -> tuple[float, float, float]:
-    """(λ_d 1/s, ω_j rad/s, ω_rest rad/s): the largest damper rate c/m_c, the joints' own
-    springs' frequency and the springs' frequency at the starting (rest) state, the rates
-    that bound :func:`large_step` and :func:`quiet_step`."""
+Rates = tuple[float, float, float, float]
+
+
+def is_linear(model: SeatModel, el: Element) -> bool:
+    """Whether ``el`` is one of a segmented occupant's linear links (``model.occupant``'s
+    ``links``): one stiffness everywhere, no zones, bound by LINEAR_HOT on the large step."""
+    return el.law == "linear_spring" and el.name in (model.occupant or {}).get("links", ())
+
+
+def rates(model: SeatModel, physics: SeatPhysics, meff: np.ndarray) -> Rates:
+    """(λ_d 1/s, ω_j rad/s, ω_rest rad/s, ω_lin rad/s): the largest decay rate (a damper's
+    c/m_c, or :func:`overdamped_rate` of the system where dampers share a mass), the joints'
+    own springs' frequency, the springs' frequency at the starting (rest) state (an occupant's
+    linear links apart: ω_lin, :func:`is_linear`), the rates that bound :func:`large_step` and
+    :func:`quiet_step`."""
     lam_d = 0.0
     for el, me in zip(model.elements, meff):
         if not el.is_spring and np.isfinite(me):
             lam_d = max(lam_d, el.params["c"] / me)
     wj, _ = joint_stiffest(physics.m, physics.d)
     L, V = physics.element_lengths(), physics.element_rates()
+    springs = [(i, el, me) for i, (el, me) in enumerate(zip(model.elements, meff)) if el.is_spring and np.isfinite(me)]
     w_rest = max([math.sqrt(float(tangent_stiffness(el, np.array([L[i]]), np.array([V[i]]))[0]) / me)
-                  for i, (el, me) in enumerate(zip(model.elements, meff)) if el.is_spring and np.isfinite(me)] or [0.0])
-    return lam_d, wj, w_rest
+                  for i, el, me in springs if not is_linear(model, el)] or [0.0])
+    # a linear spring's one stiffness, as adaptive._Checked reads it (its bound then holds exactly)
+    w_lin = max([math.sqrt(el.max_stiffness() / me) for i, el, me in springs if is_linear(model, el)] or [0.0])
+    if lam_d > 0.0:
+        lam_d = max(lam_d, overdamped_rate(physics.m, physics.d))
+    return lam_d, wj, w_rest, w_lin
 
 
-def _bounded(h_max: float, lam_d: float, wj: float, w_rest: float) -> float:
-    """min(h_max, DAMP_ACCURATE/λ_d, ACCURATE/ω_j, HOT/(REST_MARGIN·ω_rest)), s; each bound only
-    where it is below h_max (a vanishing rate would overflow the division)."""
+def overdamped_rate(m: Any, d: Any, eps: float = 1e-6) -> float:
+    """The largest decay rate −λ, 1/s, of the real negative eigenvalues of the model linearised
+    about its current state, on the motions the closures allow (0 where there is none).
+
+    The first-order system [[0, I], [−K, −C]], with K = −∂q̈/∂q and C = −∂q̈/∂q̇ (central
+    differences of step ``eps``) projected on the closures' null space N by the mass-weighted
+    (NᵀMN)⁻¹NᵀM, as :func:`sms_mj.engine.modes.linearised_modes` forms it.  Two dampers that
+    share a light mass (a segmented occupant's lumbar and thoracic links on its lower torso)
+    decay faster than either damper's own c/m_c says; RK4 is stable on a decaying mode only to
+    h·λ = 2.785.  ``d``'s state is restored (hinge and slide joints: nq = nv; 0 otherwise)."""
+    import mujoco
+
+    nv = m.nv
+    if m.nq != nv or nv == 0:
+        return 0.0
+    q0, v0 = d.qpos.copy(), d.qvel.copy()
+
+    def qacc(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+        d.qpos[:], d.qvel[:] = q, v
+        mujoco.mj_forward(m, d)
+        return d.qacc.copy()
+
+    Aq, Av = np.empty((nv, nv)), np.empty((nv, nv))
+    for i in range(nv):
+        e = np.zeros(nv)
+        e[i] = eps
+        Aq[:, i] = (qacc(q0 + e, v0) - qacc(q0 - e, v0)) / (2 * eps)
+        Av[:, i] = (qacc(q0, v0 + e) - qacc(q0, v0 - e)) / (2 * eps)
+    d.qpos[:], d.qvel[:] = q0, v0
+    N = equality_null_space(m, d)  # runs mj_forward at the restored state
+    M = np.zeros((nv, nv))
+    mujoco.mj_fullM(m, d, M)
+    Np = np.linalg.solve(N.T @ M @ N, N.T @ M)
+    r = N.shape[1]
+    lam = np.linalg.eigvals(np.block([[np.zeros((r, r)), np.eye(r)], [Np @ Aq @ N, Np @ Av @ N]]))
+    real = lam.real[(np.abs(lam.imag) <= 1e-9 * np.abs(lam)) & (lam.real < 0)]
+    return float(-real.min(initial=0.0))
+
+
+def _bounded(h_max: float, lam_d: float, wj: float, w_rest: float, w_lin: float = 0.0) -> float:
+    """min(h_max, DAMP_ACCURATE/λ_d, ACCURATE/ω_j, HOT/(REST_MARGIN·ω_rest), LINEAR_HOT/ω_lin),
+    s; each bound only where it is below h_max (a vanishing rate would overflow the division)."""
     return min(h_max, DAMP_ACCURATE / lam_d if lam_d * h_max > DAMP_ACCURATE else h_max,
                ACCURATE / wj if wj * h_max > ACCURATE else h_max,
-               HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max)
+               HOT / (REST_MARGIN * w_rest) if REST_MARGIN * w_rest * h_max > HOT else h_max,
+               LINEAR_HOT / w_lin if w_lin * h_max > LINEAR_HOT else h_max)
 
 
 def large_step(model: SeatModel, physics: SeatPhysics, meff: np.ndarray, *, h_small: float, shortest: float = math.inf,
-               h_max: float = LARGE_MAX, rates_: tuple[float, float, float] | None = None) -> float | None:
+               h_max: float = LARGE_MAX, rates_: Rates | None = None) -> float | None:
     """The adaptive path's large step h_L, s (rule in the module docstring), or None where it
     would not pay (h_L ≤ LARGE_GAIN·h_small).  meff: the elements' effective masses, kg
     (``physics.effective_masses(constrained=True)`` at the starting state); rates_: their
@@ -254,7 +319,7 @@ def large_step(model: SeatModel, physics: SeatPhysics, meff: np.ndarray, *, h_sm
 
 
 def quiet_step(model: SeatModel, physics: SeatPhysics, meff: np.ndarray, *, h_large: float, h_max: float = QUIET_MAX,
-               rates_: tuple[float, float, float] | None = None) -> float:
+               rates_: Rates | None = None) -> float:
     """The largest step once the deck is quiet for good (the free settling after a window's
     impacts, :func:`sms_mj.engine.adaptive.step`'s ``h_quiet``): the bounds of h_L without
     the input's (there is none), up to ``h_max``, rounded down to h_large·2^j (≥ h_large), s;

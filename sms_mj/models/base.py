@@ -139,7 +139,8 @@ class SeatModel:
     default_pulse: tuple[float, float] | None = None  # (peak g, duration ms) of a heave half-sine when no input is given
     structure: Any = None  # the structure file's description (fem_reference), for seats
     # the occupant (seats): {"name", "mass_kg", "pelvis", "head" (site names or None: the
-    # seat site), "contact", "belt" (element names or None), "lumbar" (element names)}
+    # seat site), "contact", "belt" (element names or None), "lumbar" (element names), "links"
+    # (the springs of the occupant's linear links, element names)}
     occupant: dict[str, Any] | None = None
 
     TAIL_S = 2.0  # s simulated after the deck input ends, by default

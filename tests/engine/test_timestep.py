@@ -19,6 +19,7 @@ import pytest
 import sms_mj
 from sms_mj.engine import timestep
 from sms_mj.engine.physics import SeatPhysics
+from sms_mj.engine.rest import _cached_static
 from sms_mj.errors import InputError
 from sms_mj.models.base import HINGE, SLIDE, Element, SeatModel, inertial
 
@@ -358,24 +359,57 @@ def test_equality_null_space_with_a_dense_or_sparse_jacobian(jacobian):
 
 
 def test_rates_of_the_sdof_seat():
-    """(λ_d, ω_j, ω_rest) = (c/m, 0, √(k/m)) on the constrained mass 140 kg: ζ = 3 gives
-    λ_d = 6·2π·5; ζ = 0 has no damper (λ_d = 0); a spring of mass inf or nan is left out of
-    ω_rest (0 with no other spring), a damper of mass inf out of λ_d.  ω_rest is the law's central
-    difference (rel 1e-8)."""
+    """(λ_d, ω_j, ω_rest, ω_lin) = (c/m, 0, √(k/m), 0) on the constrained mass 140 kg: ζ = 3
+    gives λ_d = 6·2π·5 (the system's fastest root, ω(ζ + √(ζ² − 1)) = 5.83 ω, is slower);
+    ζ = 0 has no damper (λ_d = 0); a spring of mass inf or nan is left out of ω_rest (0 with no
+    other spring), a damper of mass inf out of λ_d.  ω_rest is the law's central difference
+    (rel 1e-8); the sdof has no occupant links (ω_lin = 0)."""
     model, ph = _sdof(zeta=3.0)
     meff = ph.effective_masses(constrained=True)
     assert meff == pytest.approx([140.0, 140.0], rel=1e-12)
-    lam, wj, wr = timestep.rates(model, ph, meff)
-    assert lam == pytest.approx(6 * W5, rel=1e-12) and wj == 0.0 and wr == pytest.approx(W5, rel=1e-8)
+    lam, wj, wr, wl = timestep.rates(model, ph, meff)
+    assert lam == pytest.approx(6 * W5, rel=1e-12) and wj == 0.0 and wr == pytest.approx(W5, rel=1e-8) and wl == 0.0
     for bad in (np.inf, np.nan):
-        lam, wj, wr = timestep.rates(model, ph, np.array([bad, 140.0]))
+        lam, wj, wr, _ = timestep.rates(model, ph, np.array([bad, 140.0]))
         assert lam == pytest.approx(6 * W5, rel=1e-12) and wr == 0.0
-    lam, wj, wr = timestep.rates(model, ph, np.array([140.0, np.inf]))
+    lam, wj, wr, _ = timestep.rates(model, ph, np.array([140.0, np.inf]))
     assert lam == 0.0 and wr == pytest.approx(W5, rel=1e-8)
     model, ph = _sdof(zeta=0.0)
     assert [e.law for e in model.elements] == ["linear_spring"]
-    lam, wj, wr = timestep.rates(model, ph, ph.effective_masses(constrained=True))
+    lam, wj, wr, _ = timestep.rates(model, ph, ph.effective_masses(constrained=True))
     assert lam == 0.0 and wr == pytest.approx(W5, rel=1e-8)
+
+
+def test_overdamped_rate_closed_form():
+    """The linearised system's fastest decay on an overdamped one-degree-of-freedom seat:
+    ω(ζ + √(ζ² − 1)) (the larger root of s² + 2ζωs + ω² = 0), ζ = 3 and 1.5; an underdamped
+    seat has no real root (0); the state is left as it was."""
+    for zeta in (3.0, 1.5):
+        model, ph = _sdof(zeta=zeta)
+        q, v = ph.d.qpos.copy(), ph.d.qvel.copy()
+        got = timestep.overdamped_rate(ph.m, ph.d)
+        assert got == pytest.approx(W5 * (zeta + np.sqrt(zeta ** 2 - 1)), rel=1e-6)
+        assert np.array_equal(ph.d.qpos, q) and np.array_equal(ph.d.qvel, v)
+    model, ph = _sdof(zeta=0.3)
+    assert timestep.overdamped_rate(ph.m, ph.d) == 0.0
+
+
+def test_occupant_rates():
+    """On seat A gas with the published occupant: two dampers on the light lower torso decay
+    faster than either damper's c/m_c, and that rate bounds the large step (h_L·λ_d =
+    DAMP_ACCURATE); the occupant's linear links are ω_lin, out of ω_rest."""
+    model = sms_mj.load_model("seatA-gas", occupant="boileau-rakheja")
+    ph = SeatPhysics(model, model.compile())
+    ph.d.qpos[:] = _cached_static(model)
+    meff = ph.effective_masses(constrained=True)
+    own = max(el.params["c"] / me for el, me in zip(model.elements, meff) if not el.is_spring and np.isfinite(me))
+    lam, _, wr, wl = timestep.rates(model, ph, meff)
+    assert lam > 1.3 * own
+    assert set(model.occupant["links"]) == {"occupant_neck", "occupant_thoracic", "occupant_lumbar"}
+    k, me = next((el.max_stiffness(), m) for el, m in zip(model.elements, meff) if el.name == "occupant_neck")
+    assert wl == pytest.approx(np.sqrt(k / me), rel=1e-12) and wl > wr
+    h = timestep.large_step(model, ph, meff, h_small=1e-5)
+    assert h == pytest.approx(timestep.DAMP_ACCURATE / lam, rel=1e-12)
 
 
 def test_rates_of_a_stiff_hinge():

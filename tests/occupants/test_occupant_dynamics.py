@@ -93,15 +93,20 @@ def transmissibility(f_hz):
 
 
 HOT = 0.3  # the adaptive rule's accurate bound h·ω ≤ 0.3 at a spring (sms_mj/engine/timestep.py)
+LINEAR_HOT = 0.6  # its bound on a segmented occupant's linear link (the same file)
+DAMP_ACCURATE = 2.0  # its h·λ bound on a decay rate (the same file)
 
 
 def adaptive_ceiling_two_dof():
     """The largest step the adaptive path can take on the 2-DOF, s: its large step, and the
-    quiet step after a pulse, are at most HOT/(1.4·ω_rest) (timestep.py), ω_rest the
-    largest √(k/m_c) of the springs at rest, m_c the mass each moves: the contact moves m1
-    alone, the link the reduced mass m1·m2/(m1 + m2)."""
-    w_rest = max(np.sqrt(K1 / M1), np.sqrt(K2 * (M1 + M2) / (M1 * M2)))
-    return HOT / (1.4 * w_rest)
+    quiet step after a pulse, are at most (timestep.py) HOT/(1.4·√(k1/m1)) of the contact (it
+    moves m1 alone), LINEAR_HOT/√(k2/μ) of the occupant's linear link (μ = m1·m2/(m1 + m2)),
+    and DAMP_ACCURATE/λ, λ the larger of the link damper's c2/μ and the fastest real root of
+    the linearised system (none here: both modes are underdamped)."""
+    lam = np.linalg.eigvals(linear_two_dof()[3])
+    real = -lam.real[np.abs(lam.imag) < 1e-9 * np.abs(lam)]
+    rate = float(np.max(real, initial=C2 * (M1 + M2) / (M1 * M2)))
+    return min(HOT / (1.4 * np.sqrt(K1 / M1)), LINEAR_HOT / np.sqrt(K2 * (M1 + M2) / (M1 * M2)), DAMP_ACCURATE / rate)
 
 
 def rk4_error_estimate(h, rate):

@@ -71,14 +71,16 @@ def seat_from_structure(s: Structure, *, seat_node: str | None = None, name: str
 def occupant_roles(s: Structure) -> dict[str, Any] | None:
     """The occupant of structure ``s`` for the run's outputs (:attr:`SeatModel.occupant`), or
     None without one: a segmented occupant's pelvis and head sites, contact, belt and lumbar
-    elements (named by :func:`sms_mj.occupants.fragment`); a rigid one's are the seat's."""
+    elements (named by :func:`sms_mj.occupants.fragment`), and its linear links' springs
+    (``links``: the large step's LINEAR_HOT, :mod:`sms_mj.engine.timestep`); a rigid one's are
+    the seat's."""
     seat: dict[str, Any] = s.seat or {}
     kg = float(seat.get("occupant_kg") or 0.0) + float(seat.get("equipment_kg") or 0.0)
     if kg <= 0:
         return None
     if not seat.get("occupant_nodes"):
         return {"name": "rigid", "mass_kg": kg, "pelvis": None, "head": None, "contact": None, "belt": None,
-                "lumbar": []}
+                "lumbar": [], "links": []}
     from sms_mj import occupants
 
     name = seat.get("occupant")
@@ -91,7 +93,8 @@ def occupant_roles(s: Structure) -> dict[str, Any] | None:
     head = occupants.node(model.head)
     roles: dict[str, Any] = {"name": model.name, "mass_kg": kg, "pelvis": occupants.node(model.pelvis),
              "head": head if head in s.node_names else None, "contact": f"occupant_{model.contact.name}",
-             "belt": "occupant_belt" if "occupant_belt" in names else None, "lumbar": lumbar}
+             "belt": "occupant_belt" if "occupant_belt" in names else None, "lumbar": lumbar,
+             "links": [nm for lk in model.links if not lk.contact and (nm := f"occupant_{lk.name}") in names]}
     # the pelvis and its contact are what every output reads; a file without a head or a
     # lumbar link reports those as null
     missing = [x for x in (roles["pelvis"],) if x not in s.node_names]
