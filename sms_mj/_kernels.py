@@ -16,6 +16,7 @@ iterations (Python would then cost more than loading numba's cached code, about 
 from __future__ import annotations
 
 import sys
+import threading
 from collections.abc import Callable
 from types import FunctionType, ModuleType
 from typing import Any, TypeVar, overload
@@ -29,6 +30,7 @@ LIGHT_WORK = 200_000
 _MARK = "__sms_kernel__"
 _DISPATCHERS: dict[Callable[..., Any], Any] = {}
 _DONE: set[str] = set()
+_LOCK = threading.RLock()  # a module is compiled whole before another thread may call into it
 
 
 @overload
@@ -60,24 +62,25 @@ def dispatcher(fn: Callable[..., Any]) -> Any:
     :func:`compile_module`); anything that is not a marked kernel is returned as it is."""
     if not is_kernel(fn):
         return fn
-    disp = _DISPATCHERS.get(fn)
-    if disp is None:
-        from numba import njit
+    with _LOCK:
+        disp = _DISPATCHERS.get(fn)
+        if disp is None:
+            from numba import njit
 
-        disp = _DISPATCHERS[fn] = njit(**getattr(fn, _MARK))(fn)
-    compile_module(sys.modules[fn.__module__])
+            disp = _DISPATCHERS[fn] = njit(**getattr(fn, _MARK))(fn)
+        compile_module(sys.modules[fn.__module__])
     return disp
 
 
 def compile_module(module: ModuleType) -> None:
     """Replace every marked kernel that ``module``'s namespace holds by its dispatcher
     (idempotent), and so on through the modules those kernels come from."""
-    if module.__name__ in _DONE:
-        return
-    _DONE.add(module.__name__)
-    for name, obj in list(vars(module).items()):
-        if is_kernel(obj):
-            setattr(module, name, dispatcher(obj))
+    with _LOCK:
+        if module.__name__ in _DONE:
+            return
+        _DONE.add(module.__name__)  # first: the kernels below may come back to this module
+        swap = {name: dispatcher(obj) for name, obj in list(vars(module).items()) if is_kernel(obj)}
+        vars(module).update(swap)  # one update: no caller sees the module half compiled
 
 
 def fast(fn: Callable[..., Any], work: float) -> Callable[..., Any]:

@@ -68,6 +68,13 @@ def install(*, python: bool | None = False) -> None:
     native.install()
 
 
+def release() -> None:
+    """Take the Python callback out where it is installed (none left behind: MuJoCo's bindings
+    cannot compile a model while a Python callback is installed); the native one stays."""
+    if mujoco.get_mjcb_passive() is python_passive:
+        mujoco.set_mjcb_passive(None)
+
+
 @contextlib.contextmanager
 def compiling() -> Iterator[None]:
     """Hold the Python callback off while a spec compiles (MuJoCo's bindings cannot hand a

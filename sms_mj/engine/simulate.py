@@ -150,10 +150,23 @@ def simulate(model: SeatModel, deck: DeckExcitation | None = None, *, duration: 
     ph = memo.get("physics") or SeatPhysics(model, m, python_passive=light)
     memo["physics"] = ph
     passive.install(python=light)
-    p = plan_steps(model, m, ph, deck, dt=dt, integ=integ, start=start, initial_qpos=initial_qpos,
-                   stepping=stepping, loads=loads, memo=memo)
-    passive.install(python=light and passive.choose(m, duration / p.h, integ))  # at most this many steps
-    check_work(model, m, duration=duration, h=p.h, record_bodies=record_bodies, allow_large=allow_large)
+    try:
+        p = plan_steps(model, m, ph, deck, dt=dt, integ=integ, start=start, initial_qpos=initial_qpos,
+                       stepping=stepping, loads=loads, memo=memo)
+        passive.install(python=light and passive.choose(m, duration / p.h, integ))  # at most this many steps
+        check_work(model, m, duration=duration, h=p.h, record_bodies=record_bodies, allow_large=allow_large)
+        run = _stepped(model, m, ph, deck, p, duration=duration, stop=stop, stop_after=stop_after,
+                       start=start, initial_qpos=initial_qpos, record_bodies=record_bodies)
+    finally:
+        if light:  # MuJoCo cannot compile while a Python callback is installed: none is left behind
+            passive.release()
+    return _outputs(model, deck, p, run, lowpass_hz=lowpass_hz, lowpass_order=lowpass_order)
+
+
+def _stepped(model: SeatModel, m: Any, ph: SeatPhysics, deck: DeckExcitation, p: StepPlan, *, duration: float,
+             stop: StopRule | None, stop_after: float, start: Start, initial_qpos: ArrayLike | None,
+             record_bodies: bool) -> _Steps:
+    """The run's steps on the plan ``p`` (adaptive or fixed), checked for instability."""
     n_warned = messages.count()
     if p.h_large is not None:
         rest = deck.rest_until() if initial_qpos is None and start == "static" else 0.0
@@ -163,7 +176,7 @@ def simulate(model: SeatModel, deck: DeckExcitation | None = None, *, duration: 
         sd, qp, xp, n = _fixed_steps(m, ph.d, ph, p.h, duration, record_bodies, stop, stop_after)
         run = _Steps(_Grid(ph, n, sd=sd, qp=qp), xp, {"small": n, "large": 0}, bool(np.all(np.isfinite(sd))))
     _check_stable(model, m, ph.d, p, run, n_warned)
-    return _outputs(model, deck, p, run, lowpass_hz=lowpass_hz, lowpass_order=lowpass_order)
+    return run
 
 
 class _Steps:

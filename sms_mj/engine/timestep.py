@@ -216,11 +216,12 @@ def tangent_stiffness(el: Element, L: ArrayLike, V: ArrayLike, eps: float = 1e-7
     V = np.array(np.broadcast_to(V, L.shape), dtype=np.float64)  # a writeable copy
     p = el.param_tuple()
     out = np.empty(L.size)
-    kernel = el.module.force_kernel
-    if _kernels.fast(kernel, 2 * L.size) is kernel:  # a few lengths, numba not loaded: in Python
+    kernel = el.module.force_kernel  # a dispatcher once the law's module is compiled
+    plain = getattr(kernel, "py_func", kernel)
+    if _kernels.fast(plain, 2 * L.size) is plain:  # a few lengths, numba not loaded: in Python
         for i, (x, v) in enumerate(zip(L.ravel().tolist(), V.ravel().tolist())):
             e = eps * max(1.0, abs(x))
-            out[i] = abs(kernel(x + e, v, *p) - kernel(x - e, v, *p)) / (2.0 * e)
+            out[i] = abs(plain(x + e, v, *p) - plain(x - e, v, *p)) / (2.0 * e)
     else:
         _stiffness_loop(kernel, len(p))(out, L.ravel(), V.ravel(), eps, *p)
     return out.reshape(L.shape)
@@ -253,9 +254,7 @@ def rates(model: SeatModel, physics: SeatPhysics, meff: np.ndarray) -> Rates:
                   for i, el, me in springs if not is_linear(model, el)] or [0.0])
     # a linear spring's one stiffness, as adaptive._Checked reads it (its bound then holds exactly)
     w_lin = max([math.sqrt(el.max_stiffness() / me) for i, el, me in springs if is_linear(model, el)] or [0.0])
-    if lam_d > 0.0:
-        lam_d = max(lam_d, overdamped_rate(physics.m, physics.d))
-    return lam_d, wj, w_rest, w_lin
+    return max(lam_d, overdamped_rate(physics.m, physics.d)), wj, w_rest, w_lin
 
 
 def overdamped_rate(m: Any, d: Any, eps: float = 1e-6) -> float:
@@ -294,7 +293,7 @@ def overdamped_rate(m: Any, d: Any, eps: float = 1e-6) -> float:
     r = N.shape[1]
     lam = np.linalg.eigvals(np.block([[np.zeros((r, r)), np.eye(r)], [Np @ Aq @ N, Np @ Av @ N]]))
     real = lam.real[(np.abs(lam.imag) <= 1e-9 * np.abs(lam)) & (lam.real < 0)]
-    return float(-real.min(initial=0.0))
+    return max(0.0, float(-real.min(initial=0.0)))
 
 
 def _bounded(h_max: float, lam_d: float, wj: float, w_rest: float, w_lin: float = 0.0) -> float:

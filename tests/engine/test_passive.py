@@ -105,3 +105,35 @@ def test_short_run_loads_neither_numba_nor_scipy():
     assert fresh.keys() == compiled.keys()
     for k in ("peak_seat_accel_g", "peak_seat_accel_unfiltered_g", "min_spring_length_m", "max_spring_length_m"):
         assert fresh[k] == pytest.approx(compiled[k], rel=1e-12)
+
+
+def test_no_python_callback_left_behind():
+    """After a short run in a process without numba, MuJoCo still compiles the caller's own
+    models and the native callback still loads (the Python callback is taken out at the end)."""
+    code = ("import mujoco, sms_mj, sys; from sms_mj.engine.simulate import simulate; "
+            "r = simulate(sms_mj.load_model('sdof'), sms_mj.half_sine(peak_g=4, duration_ms=100), duration=0.3); "
+            "assert 'numba' not in sys.modules and mujoco.get_mjcb_passive() is None; "
+            "mujoco.MjModel.from_xml_string('<mujoco><worldbody><body><joint/><geom size=\".1\"/></body></worldbody></mujoco>'); "
+            "from sms_mj.engine import native; native.install(); print('ok', r.t.size)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split()[0] == "ok" and int(out.stdout.split()[1]) > 100
+
+
+def test_tangent_stiffness_compiled_once_numba_is_loaded():
+    """With the law's module compiled (numba loaded), many lengths take the compiled loop, and
+    it gives the Python loop's values."""
+    from sms_mj.engine import timestep
+
+    model = sms_mj.load_model("seatA-gas")
+    el = next(e for e in model.elements if e.law == "gas_spring")
+    plain = getattr(el.module.force_kernel, "py_func", el.module.force_kernel)
+    assert hasattr(el.module.force_kernel, "py_func")  # compiled: the native callback is loaded here
+    timestep._LOOPS.clear()
+    L = np.linspace(0.25, 0.4, 3 * 10 ** 5)
+    k = timestep.tangent_stiffness(el, L, np.zeros_like(L))
+    assert any(key[0] is el.module.force_kernel for key in timestep._LOOPS)
+    p = el.param_tuple()
+    for i in (0, 12345, L.size - 1):
+        e = 1e-7 * max(1.0, abs(L[i]))
+        assert k[i] == abs(plain(L[i] + e, 0.0, *p) - plain(L[i] - e, 0.0, *p)) / (2 * e)

@@ -362,8 +362,9 @@ def test_rates_of_the_sdof_seat():
     """(λ_d, ω_j, ω_rest, ω_lin) = (c/m, 0, √(k/m), 0) on the constrained mass 140 kg: ζ = 3
     gives λ_d = 6·2π·5 (the system's fastest root, ω(ζ + √(ζ² − 1)) = 5.83 ω, is slower);
     ζ = 0 has no damper (λ_d = 0); a spring of mass inf or nan is left out of ω_rest (0 with no
-    other spring), a damper of mass inf out of λ_d.  ω_rest is the law's central difference
-    (rel 1e-8); the sdof has no occupant links (ω_lin = 0)."""
+    other spring), a damper of mass inf out of the dampers' own rates (λ_d is then the
+    system's root).  ω_rest is the law's central difference (rel 1e-8); the sdof has no
+    occupant links (ω_lin = 0)."""
     model, ph = _sdof(zeta=3.0)
     meff = ph.effective_masses(constrained=True)
     assert meff == pytest.approx([140.0, 140.0], rel=1e-12)
@@ -373,7 +374,8 @@ def test_rates_of_the_sdof_seat():
         lam, wj, wr, _ = timestep.rates(model, ph, np.array([bad, 140.0]))
         assert lam == pytest.approx(6 * W5, rel=1e-12) and wr == 0.0
     lam, wj, wr, _ = timestep.rates(model, ph, np.array([140.0, np.inf]))
-    assert lam == 0.0 and wr == pytest.approx(W5, rel=1e-8)
+    # the damper's own rate left out: the system's fastest root remains
+    assert lam == pytest.approx(W5 * (3.0 + np.sqrt(8.0)), rel=1e-6) and wr == pytest.approx(W5, rel=1e-8)
     model, ph = _sdof(zeta=0.0)
     assert [e.law for e in model.elements] == ["linear_spring"]
     lam, wj, wr, _ = timestep.rates(model, ph, ph.effective_masses(constrained=True))
