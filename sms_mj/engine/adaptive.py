@@ -155,8 +155,10 @@ class _Checked:
             # only a law without zones is bounded by its max_stiffness (a gas spring stiffens
             # without bound past its bottoming zone)
             rated = getattr(el.module, "RATE_STIFFENED", False)  # stiffer with the rate: probe it always
-            bound = _timestep.LINEAR_HOT if _timestep.is_linear(model, el) else acc
-            if not (jumps or zoned or rated) and el.max_stiffness() <= meff[i] * (bound / h_large) ** 2 * (1 + 1e-9):
+            # an occupant's linear link: LINEAR_HOT, its bound exact by construction (rounding slack)
+            linear = _timestep.is_linear(model, el)
+            bound, slack = (_timestep.LINEAR_HOT, 1 + 1e-9) if linear else (acc, 1.0)
+            if not (jumps or zoned or rated) and el.max_stiffness() <= meff[i] * (bound / h_large) ** 2 * slack:
                 continue
             zk = zoned if jumps else None  # zone crossings force h_small only where the force jumps
             p = el.param_tuple()
