@@ -80,12 +80,15 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 def occupant_args(p: argparse.ArgumentParser, *, where: str = "") -> None:
     """--occupant, --equipment-kg and --belted (the seat commands, sweep and recommend)."""
-    p.add_argument("--occupant", help=f"{where}the person on the seat: rigid (the seat's welded mass, the default) or "
-                                      "a published seated-human model, boileau-rakheja (docs/occupant.md)")
+    p.add_argument("--occupant", help=f"{where}the person on the seat: rigid (the seat's welded mass) or a published "
+                                      "seated-human model, boileau-rakheja (docs/occupant.md); the default is rigid "
+                                      "for one run and boileau-rakheja for a sweep")
     p.add_argument("--equipment-kg", type=finite, help=f"{where}carried equipment (helmet, armour, lifejacket), "
                                                        "kg (0–60)")
     p.add_argument("--belted", action="store_true", default=None,
                    help=f"{where}a lap belt (a segmented --occupant only)")
+    p.add_argument("--no-belted", dest="belted", action="store_false", default=None,
+                   help=f"{where}no lap belt, whatever the sweep file says")
 
 
 def occupant_options(a: argparse.Namespace) -> dict[str, Any]:

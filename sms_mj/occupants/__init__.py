@@ -4,8 +4,8 @@
 published lumped seated-human models (:class:`~sms_mj.occupants._base.OccupantModel`).
 :func:`fragment_for` gives the structure-file tables that put a model on a seat (both
 solvers read them); ``DEFAULT`` is the published model that ``case-study`` prints beside the
-rigid one and ``bench/sweep_throughput.py`` measures (the sweeps' default occupant is
-``sms_mj.sweep.spec.SWEEP_OCCUPANT``).
+rigid one, ``bench/sweep_throughput.py`` measures and the sweeps take where they name no
+occupant (``sms_mj.sweep.spec.SWEEP_OCCUPANT``).
 """
 from __future__ import annotations
 

@@ -52,8 +52,12 @@ def _occupant_line(spec: SweepSpec) -> str:
             d = occupants.describe(cast("OccupantName", n))  # the spec's occupants are checked names
             parts.append(f"{_e(n)}: {_e(d['title'])} ({_e(d['source'])}), segments {_e(', '.join(d['segments']))} on "
                          "vertical rails over the seat node, a compression-only seat contact (it can lift off and "
-                         "land), vertical motion only (docs/occupant.md)")
-    belts: dict[tuple[bool, ...], str] = {(False,): "unbelted", (True,): "belted (a tension-only lap belt)"}
+                         "land), vertical motion only, no legs and no hands (docs/occupant.md)")
+    belts: dict[tuple[bool, ...], str] = {
+        (False,): "unbelted: with no legs and no hands nothing holds the body down in a free fall, so it floats off "
+                  "the pan and lands on it",
+        (True,): "belted (a tension-only lap belt, with slack; it stands in for the foot straps and hand "
+                 "holds the model lacks)"}
     belt = belts.get(tuple(belted), "belted and unbelted")
     return (f"Occupant: {'; '.join(parts)}; {belt if names != ['rigid'] else 'no belt'}.  DRI and ISO 2631-5 read "
             "the seat-pan acceleration, the input their standards define.")
@@ -190,7 +194,9 @@ def write_report(spec: SweepSpec, summary: SweepSummary, runs: list[dict], out: 
                      + "".join("<tr>" + "".join(f"<td>{_e(c)}</td>" for c in row) + "</tr>" for row in body)
                      + "</table></div>")
         parts.append("<p>Seat peaks: per impact, absolute vertical seat acceleration in g through the 10 Hz "
-                     "rigid-body filter (p99: 99th percentile over the impacts); pelvis, head (a segmented "
+                     "rigid-body filter (p99: 99th percentile over the impacts); pan: the same peak unfiltered, "
+                     "what a seat-pad accelerometer reads; gas max: the strut's highest absolute pressure over "
+                     "the impacts; pelvis, head (a segmented "
                      "occupant): their unfiltered absolute peaks, and the share of impacts with a lift-off; "
                      "topping %: the impacts that hit the seat's top stop on the rebound; "
                      "R, R_mod: ISO 2631-5 risk factor and "

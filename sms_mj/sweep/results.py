@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 from statistics import NormalDist
@@ -85,7 +85,10 @@ def gather(spec: SweepSpec, out: str | Path, wall: float, ran: int, n_imp: int) 
     runs = [json.loads((out / "runs" / f"run-{r.run:05d}.json").read_text()) for r in spec.runs]
     tables = [pq.read_table(out / "runs" / f"run-{r.run:05d}.parquet") for r in spec.runs]
     tables = [t for t in tables if t.num_rows]
-    impacts = pa.concat_tables(tables) if tables else pa.table({"run": pa.array([], pa.int64())})
+    # runs of different models carry different optional columns (a gas spring's pressure, a
+    # segmented occupant's body): the union, the others' cells null
+    impacts = pa.concat_tables(tables, promote_options="default") if tables else \
+        pa.table({"run": pa.array([], pa.int64())})
     atomic_write(out / "impacts.parquet", lambda p: pq.write_table(impacts, p))
     runs_table = pa.Table.from_pylist(runs)
     atomic_write(out / "runs.parquet", lambda p: pq.write_table(runs_table, p))
@@ -174,6 +177,9 @@ def table(runs: Sequence[Mapping[str, Any]], impacts: pa.Table | None = None,
     * ``impacts_above_iso2631_5_validity``: impacts with seat peaks above 4 g, where ISO
       2631-5:2004's lumbar model is not validated (thesis 3.3.2); ``runs_with_warnings``;
     * ``a8_m_s2``, ``vdv_daily_m_s1_75``: the daily exposure (:func:`daily_exposure`);
+    * ``seat_peak_unfiltered_p99_g``: the 99th percentile of the pan's unfiltered peaks (what a
+      seat-pad accelerometer reads); ``gas_peak_max_bar``: the highest gas pressure of the
+      point's impacts (a gas spring only); each only where the impact rows carry it;
     * ``pelvis_peak_p99_g``, ``head_peak_p99_g``, ``lift_off_share``: a segmented occupant's
       99th-percentile unfiltered pelvis and head peaks and the share of impacts with a
       lift-off (only where the impact rows carry them);
@@ -184,6 +190,9 @@ def table(runs: Sequence[Mapping[str, Any]], impacts: pa.Table | None = None,
     ex = Exposure(**(exposure or {}))
     keys = sorted({k for r in runs for k in r if k.startswith(("param_", "sea_"))})
     peaks_by_run, extra_by_run, body_by_run = _impacts_by_run(impacts)
+    optional: list[tuple[str, Callable[[Sequence[float]], float], dict[int, list[float]]]] = [
+        ("seat_peak_unfiltered_p99_g", _p99, _column_by_run(impacts, "seat_peak_unfiltered_g")),
+        ("gas_peak_max_bar", max, _column_by_run(impacts, "gas_peak_bar"))]
     groups: dict[tuple[Any, ...], list[Mapping[str, Any]]] = {}
     for r in runs:
         groups.setdefault(tuple(r.get(k) for k in keys), []).append(r)
@@ -213,6 +222,10 @@ def table(runs: Sequence[Mapping[str, Any]], impacts: pa.Table | None = None,
         dris = [d for d, _ in ex_rows if d is not None]
         row["dri_p95"] = float(np.percentile(dris, 95)) if dris else None
         row.update(_pooled_risk([r for r in rs if r.get("Sed_MPa") is not None], ex, rng))
+        for name, agg, by_run in optional:
+            vals = [v for r in rs for v in by_run.get(r["run"], [])]
+            if vals:
+                row[name] = float(agg(vals))
         body = [x for r in rs for x in body_by_run.get(r["run"], [])]
         if body:  # the body on the seat, beside the seat's own peaks
             row["pelvis_peak_p99_g"] = float(np.percentile([x[0] for x in body], 99))
@@ -225,6 +238,22 @@ def table(runs: Sequence[Mapping[str, Any]], impacts: pa.Table | None = None,
         row["warnings"] = sorted({w for r in rs for w in r.get("warnings", [])})
         rows.append(row)
     return rows
+
+
+def _p99(values: Sequence[float]) -> float:
+    return float(np.percentile(values, 99))
+
+
+def _column_by_run(impacts: pa.Table | None, column: str) -> dict[int, list[float]]:
+    """An optional impact column's values per run, {run: [value]}, leaving out None and NaN
+    (empty where the table lacks the column)."""
+    out: dict[int, list[float]] = {}
+    if impacts is None or column not in impacts.column_names:
+        return out
+    for run, v in zip(impacts.column("run").to_pylist(), impacts.column(column).to_pylist()):
+        if v is not None and math.isfinite(v):
+            out.setdefault(run, []).append(v)
+    return out
 
 
 def _impacts_by_run(impacts: pa.Table | None) -> tuple[dict, dict, dict]:
@@ -304,7 +333,9 @@ def summary_columns(table: Sequence[Mapping[str, Any]]) -> tuple[list[str], list
     impacts, per-impact seat peaks (99th percentile and maximum), bottoming share with its
     95 % interval, topping share, the pooled R and R_modified with their 95 % intervals over the runs, and
     the modified probability, the impacts above ISO 2631-5's validity (4 g) and the daily
-    A(8) and VDV; rows sorted by the swept keys.  ``summary_lines`` prints it,
+    A(8) and VDV; where the rows carry them, the pan's unfiltered p99 peak and the highest
+    gas pressure, then a segmented occupant's pelvis, head and lift-off columns; rows sorted
+    by the swept keys.  ``summary_lines`` prints it,
     the HTML report (:mod:`sms_mj.sweep.report`) shows it."""
     from sms_mj.sweep.plots import swept_axes
 
@@ -319,6 +350,12 @@ def summary_columns(table: Sequence[Mapping[str, Any]]) -> tuple[list[str], list
     head = [k.split("_", 1)[1] for k in keys] + ["runs", "impacts", "p99 g (10 Hz)", "max g (10 Hz)", "bottoming %",
                                                  "(95 %)", "topping %", "R", "(95 %)", "R_mod", "(95 %)", "P_mod %",
                                                  "> 4 g", "A(8) m/s²", "VDV/day m/s^1.75"]
+    # where the impact rows carry them: the pan's unfiltered peak (a seat-pad accelerometer),
+    # the gas strut's highest pressure
+    extra = [(k, h, f) for k, h, f in (("seat_peak_unfiltered_p99_g", "pan p99 g", "{:.1f}"),
+                                       ("gas_peak_max_bar", "gas max bar", "{:.0f}"))
+             if any(r.get(k) is not None for r in table)]
+    head += [h for _, h, _ in extra]
     occupied = any("pelvis_peak_p99_g" in r for r in table)
     if occupied:  # the body on the seat: pelvis and head (unfiltered), lift-offs
         head += ["pelvis p99 g", "head p99 g", "lift-off %"]
@@ -336,6 +373,7 @@ def summary_columns(table: Sequence[Mapping[str, Any]]) -> tuple[list[str], list
             str(r.get("impacts_above_iso2631_5_validity", 0)),
             "–" if r.get("a8_m_s2") is None else f"{r['a8_m_s2']:.3f}",
             "–" if r.get("vdv_daily_m_s1_75") is None else f"{r['vdv_daily_m_s1_75']:.2f}"])
+        body[-1] += ["–" if r.get(k) is None else f.format(r[k]) for k, _, f in extra]
         if occupied:
             body[-1] += ["–" if r.get("pelvis_peak_p99_g") is None else f"{r['pelvis_peak_p99_g']:.1f}",
                          "–" if r.get("head_peak_p99_g") is None else f"{r['head_peak_p99_g']:.1f}",

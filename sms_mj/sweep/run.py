@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from sms_mj import G
-from sms_mj.engine.body import occupant_histories
+from sms_mj.engine.body import gas_pressure, occupant_histories, rated_pressure
 from sms_mj.injury.conventions import peak_signal
 from sms_mj.sweep.sources import deck_source
 from sms_mj.sweep.spec import Run, SweepSpec, build_model, run_model
@@ -96,6 +96,12 @@ class ImpactRow(_Row):
     settled: bool
     filter_hz: float | None = None
     topping_events: int = 0
+    # the seat pan's unfiltered absolute vertical peak (g): what a seat-pad accelerometer
+    # reads, the input of DRI and ISO 2631-5 (the rigid occupant rides it; absent in rows
+    # written before the column existed)
+    seat_peak_unfiltered_g: float | None = field(default=None, metadata={"optional": True})
+    # the peak absolute pressure of the seat's gas springs in the span (bar; absent without one)
+    gas_peak_bar: float | None = field(default=None, metadata={"optional": True})
     # a segmented occupant (absent for the rigid one): the pelvis' and head's unfiltered
     # absolute peaks (g), the lumbar link's peak force (N) and the lift-offs begun in the span
     pelvis_peak_g: float | None = field(default=None, metadata={"optional": True})
@@ -274,7 +280,9 @@ class PartOutput:
     segments: per window (k0, values): the samples k0, k0 + 1, … of the run's 1 kHz seat
     record that the window writes (:func:`window_samples`), m/s²; simulated_s: per window,
     the simulated time, s; dt_s: the last window's output step (None without windows);
-    stats: the deck source's statistics; duration_s: the run's sea, s."""
+    stats: the deck source's statistics; duration_s: the run's sea, s; rated_bar: the rated
+    pressure of the seat's gas strut and what it rests on
+    (:func:`sms_mj.engine.body.rated_pressure`; None without a gas spring)."""
 
     part: int
     parts: int
@@ -286,6 +294,7 @@ class PartOutput:
     stats: dict
     duration_s: float
     wall_s: float
+    rated_bar: tuple[float, str] | None = None
 
 
 def simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutput:
@@ -334,6 +343,7 @@ def _simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutp
         done.append(Window(0.0, float(tt[-1]), tuple(map(float, rel[-1])), float(L[-1]), at_rest))
         dri_t = dri_mod.dri_history(seat, res.dt)
         body = occupant_histories(res)
+        gas = _gas_history(res)
         idx = list(range(len(times)))
         for i, (lo, hi) in zip(idx, impact_spans(0.0, float(tt[-1]), times, idx)):
             m = (tt >= lo) & (tt < hi)
@@ -351,9 +361,23 @@ def _simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutp
                 settled=settled(rel[last], float(L[last]), static_len), filter_hz=cut,
                 topping_events=topping_events(res.events, 0.0, float(times[i]),
                                               min(float(times[i] + durs[i]) + REBOUND_S, hi)),
+                seat_peak_unfiltered_g=float(seat[m].max() / G),
+                gas_peak_bar=None if gas is None else float(np.nanmax(gas[m]) / 1e5),
                 **_body_peaks(body, m)))
+    rated = rated_pressure(model) if any(el.law == "gas_spring" for el in model.elements) else None
     return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated,
-                      dt_s=dt, stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run)
+                      dt_s=dt, stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run,
+                      rated_bar=rated)
+
+
+def _gas_history(res) -> np.ndarray | None:
+    """The highest absolute pressure of a run's gas springs at each output sample (n,), Pa
+    (NaN where a zero gas column has no finite pressure); None without a gas spring."""
+    laws = [gas_pressure(el, res.lengths[:, i]) for i, el in enumerate(res.model.elements) if el.law == "gas_spring"]
+    if not laws:
+        return None
+    with np.errstate(invalid="ignore"):
+        return np.max(laws, axis=0) if len(laws) > 1 else laws[0]
 
 
 def _body_peaks(body, m):
@@ -425,6 +449,12 @@ def _finish_run(spec: SweepSpec, run: Run, parts: list[PartOutput]) -> RunOutput
     if len(rows) > 1:
         warnings.append("DRI: a single-shock criterion, not validated for repeated impacts (thesis 3.4.2); read it "
                         "per impact")
+    gas = [r.gas_peak_bar for r in rows if r.gas_peak_bar is not None]
+    rated = parts[0].rated_bar
+    if gas and rated is not None and max(gas) > rated[0]:
+        warnings.append(f"peak gas pressure above the strut's rated {rated[0]:.0f} bar ({rated[1]}) in "
+                        f"{sum(g > rated[0] for g in gas)} impact(s), up to {max(gas):.0f} bar (gas_peak_bar): "
+                        "beyond the rating the number is an idealisation, not a strut that would survive")
     run_row = RunRow(
         run=run.run, seed=run.seed, repeat=run.repeat, params=dict(run.params),
         sea={k: v for k, v in sea.items() if v is not None and k != "units"}, impacts=len(rows),

@@ -35,12 +35,10 @@ MAX_RUNS = 10_000  # runs of one sweep file, unless allow_large
 MAX_SEA_S = 1.0e6  # s: total simulated sea time of one sweep file (runs × duration_s), unless allow_large
 SEA_NUMBERS = ("speed_kn", "hs_m", "tp_s", "p_slam", "threshold_g", "a_mean_g", "lift_g", "lift_s", "station_m")
 SEAT_PARAMS = ("setting_pct", "occupant_kg", "occupant", "equipment_kg", "belted")
-# The occupant of a sweep that names none: the rigid one.  The published model
-# (sms_mj.occupants.DEFAULT) costs about seven times the rigid occupant's run time on the
-# default sweep (its neck link bounds the step at 0.8 ms; docs/occupant.md), and its fit to
-# the published targets is open (docs/occupant.md, "Not done yet"), so it is chosen
-# explicitly (occupant = "...").
-SWEEP_OCCUPANT = "rigid"
+# The occupant of a seat sweep that names none: the published seated-human model
+# (sms_mj.occupants.DEFAULT), unbelted unless ``belted = true``.  ``occupant = "rigid"`` takes
+# the thesis' welded mass, about a fifth of the run time (docs/occupant.md, "Cost").
+SWEEP_OCCUPANT = "boileau-rakheja"
 
 Design = Literal["grid", "random"]
 Stepping = Literal["reference", "adaptive"]
@@ -483,8 +481,8 @@ def run_model(spec: SweepSpec, run: Run) -> tuple[str, dict[str, Value]]:
 def _occupant_keys(d: dict, params: dict, is_seat: bool, err: Err) -> dict[str, Value]:
     """The top-level occupant keys of a sweep, checked, as the parameters every design point of
     a seat gets ({"occupant": name, "equipment_kg": kg, "belted": bool}, each only where it
-    applies; none for the rigid occupant the file's seat already carries, which is the default:
-    ``SWEEP_OCCUPANT``); a model that is not a seat takes none of them."""
+    applies; none for the rigid occupant the file's seat already carries).  A seat sweep that
+    names no occupant gets ``SWEEP_OCCUPANT``; a model that is not a seat takes none of them."""
     from sms_mj import occupants
 
     given = {k: d[k] for k in ("occupant", "equipment_kg", "belted") if k in d}
@@ -510,7 +508,7 @@ def _occupant_keys(d: dict, params: dict, is_seat: bool, err: Err) -> dict[str, 
         try:
             occupants.check(occ, belted=True)
         except InputError as e:
-            _refuse(err, "belted", str(e))
+            _refuse(err, "belted", f"{e}, or drop the belt (belted = false; on the command line --no-belted)")
     out = {} if "occupant" in params or occ == "rigid" else {"occupant": occ}
     out.update({k: (float(v) if k == "equipment_kg" else v) for k, v in given.items() if k != "occupant"})
     return out

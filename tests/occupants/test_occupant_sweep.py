@@ -20,9 +20,16 @@ def test_the_occupant_reaches_every_run_and_its_columns(tmp_path):
     s = sweep.run_sweep(spec, tmp_path / "o", workers=1, progress=False)
     assert s.impacts > 0
     imp = pq.read_table(tmp_path / "o" / "impacts.parquet").to_pylist()
+    from sms_mj.engine.body import gas_pressure
+
+    model, spring = sweep.build_model("seatA-gas", spec.runs[0].params)
+    (gas,) = [el for el in model.elements if el.name == spring]
     for row in imp:
         assert row["pelvis_peak_g"] > 0 and row["head_peak_g"] > 0 and row["lumbar_peak_n"] > 0
         assert row["lift_off_events"] >= 0
+        # the pressure rises as the column shortens: its peak sits at the shortest length
+        assert row["gas_peak_bar"] == pytest.approx(gas_pressure(gas, row["min_spring_length_m"]) / 1e5, rel=1e-12)
+        assert row["seat_peak_unfiltered_g"] > 0
     # the summary carries the body beside the seat: the 99th percentiles of the impact rows
     (r,) = s.table
     assert r["pelvis_peak_p99_g"] == pytest.approx(np.percentile([x["pelvis_peak_g"] for x in imp], 99), rel=1e-12)
@@ -31,12 +38,51 @@ def test_the_occupant_reaches_every_run_and_its_columns(tmp_path):
     assert head[-3:] == ["pelvis p99 g", "head p99 g", "lift-off %"]
 
 
-def test_the_rigid_default_is_unchanged():
-    """Without an occupant key a seat's points carry no occupant parameter (the rigid one)."""
+def test_occupants_swept_in_one_sweep_gather_into_one_table(tmp_path):
+    """occupant = ["rigid", "boileau-rakheja"] in [params]: both run on the same seas and
+    gather into one impacts table, the rigid rows' body cells null; the table has a row per
+    occupant, the body's columns only on the published one's."""
+    spec = sweep.parse({**BASE, "duration_s": 20.0,
+                        "params": {**BASE["params"], "occupant": ["rigid", "boileau-rakheja"]}}, "t")
+    s = sweep.run_sweep(spec, tmp_path / "o", workers=1, progress=False)
+    imp = pq.read_table(tmp_path / "o" / "impacts.parquet")
+    runs = {r["run"]: r["param_occupant"] for r in pq.read_table(tmp_path / "o" / "runs.parquet").to_pylist()}
+    rows = imp.to_pylist()
+    assert {runs[r["run"]] for r in rows} == {"rigid", "boileau-rakheja"}
+    for r in rows:
+        assert (r["pelvis_peak_g"] is None) == (runs[r["run"]] == "rigid") and r["gas_peak_bar"] > 0
+    by = {r["param_occupant"]: r for r in s.table}
+    assert "pelvis_peak_p99_g" in by["boileau-rakheja"] and "pelvis_peak_p99_g" not in by["rigid"]
+
+
+def test_a_sweep_that_names_no_occupant_takes_the_published_one():
+    """Without an occupant key a seat's points carry the published occupant, unbelted; the
+    rigid one is named; a swept list keeps its values."""
+    from sms_mj import occupants
+
+    assert sweep.spec.SWEEP_OCCUPANT == occupants.DEFAULT == "boileau-rakheja"
     spec = sweep.parse(BASE, "t")
-    assert all("occupant" not in r.params for r in spec.runs)
+    assert all(r.params["occupant"] == "boileau-rakheja" and "belted" not in r.params for r in spec.runs)
+    assert all("occupant" not in r.params for r in sweep.parse({**BASE, "occupant": "rigid"}, "t").runs)
+    belted = sweep.parse({**BASE, "belted": True}, "t")
+    assert all(r.params["occupant"] == "boileau-rakheja" and r.params["belted"] is True for r in belted.runs)
     swept = sweep.parse({**BASE, "params": {**BASE["params"], "occupant": ["rigid", "boileau-rakheja"]}}, "t")
     assert [r.params["occupant"] for r in swept.runs] == ["rigid", "boileau-rakheja"]
+
+
+def test_the_embedded_default_carries_the_belted_published_occupant():
+    """`sms-mj sweep` without a file: the published occupant, belted; --no-belted drops the
+    belt, and --occupant rigid needs --no-belted, which the refusal names."""
+    from importlib.resources import files
+
+    default = files("sms_mj") / "data" / "default-sweep.toml"
+    spec = sweep.load(default)
+    assert all(r.params["occupant"] == "boileau-rakheja" and r.params["belted"] is True for r in spec.runs)
+    assert all(r.params["belted"] is False for r in sweep.load(default, belted=False).runs)
+    rigid = sweep.load(default, occupant="rigid", belted=False).runs
+    assert all("occupant" not in r.params and r.params["belted"] is False for r in rigid)
+    with pytest.raises(InputError, match=r"key 'belted': belted: the rigid occupant .*--no-belted"):
+        sweep.load(default, occupant="rigid")
 
 
 @pytest.mark.parametrize("extra, words", [
@@ -62,3 +108,14 @@ def test_flags_on_sweep_and_recommend(tmp_path):
                            capture_output=True, text=True, cwd=tmp_path, timeout=300)
         assert r.returncode == 2 and "cannot be belted" in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+def test_no_belted_on_the_command_line_overrides_the_file():
+    """--no-belted sets belted false over a file's belted = true; --belted and --no-belted parse
+    to the one key, and neither given leaves the file's."""
+    from sms_mj.cli import parser
+    from sms_mj.cli._common import occupant_options
+
+    p = parser()
+    for argv, want in ((["--no-belted"], {"belted": False}), (["--belted"], {"belted": True}), ([], {})):
+        assert occupant_options(p.parse_args(["sweep", "s.toml", *argv])) == want

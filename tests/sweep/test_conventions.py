@@ -45,7 +45,8 @@ def test_sweep_and_case_study_give_the_same_number_for_the_same_impact(tmp_path)
     from sms_mj.studies import case_study
 
     path, t, az = _one_impact_record(tmp_path)
-    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 5.0,
+    # the case study rides the thesis' rigid occupant; the sweep names it
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 5.0, "occupant": "rigid",
                         "params": {"setting_pct": 100.0, "occupant_kg": 70.0}, "sea": {"record": str(path)}},
                        str(tmp_path / "sweep.toml"))
     rows, run_row = sweep.run_one(spec, spec.runs[0])

@@ -25,9 +25,10 @@ def _write(tmp_path, body, name="s.toml"):
 
 @pytest.fixture(scope="module")
 def grid(tmp_path_factory):
-    """Seat A (gas) at 3 settings × 2 occupant masses, 90 s of sea, two repeats: run once."""
+    """Seat A (gas) at 3 settings × 2 occupant masses, 90 s of sea, two repeats: run once.  The
+    rigid occupant: the pairing and the criteria do not depend on which one rides."""
     d = tmp_path_factory.mktemp("grid")
-    p = _write(d, 'model = "seatA-gas"\nduration_s = 90.0\nseed = 3\nrepeats = 2\n[params]\n'
+    p = _write(d, 'model = "seatA-gas"\nduration_s = 90.0\nseed = 3\nrepeats = 2\noccupant = "rigid"\n[params]\n'
                'setting_pct = [50.0, 100.0, 150.0]\noccupant_kg = [60.0, 100.0]\n' + SEA)
     out = d / "o"
     s = sweep.run_sweep(sweep.load(p), out, workers=1, progress=False)

@@ -69,7 +69,7 @@ def test_runs_of_one_model_in_one_process_equal_fresh_ones():
     from sms_mj.sweep import run as run_mod
 
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
-    spec = sweep.parse({**d, "duration_s": 60.0, "seed": 4, "repeats": 2, "params": {"setting_pct": [50.0, 150.0]},
+    spec = sweep.parse({**d, "duration_s": 45.0, "seed": 4, "repeats": 2, "params": {"setting_pct": [50.0, 150.0]},
                         "sea": {**d["sea"], "speed_kn": 35.0}}, "t")
 
     def rows(order, fresh):

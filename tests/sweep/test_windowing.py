@@ -216,3 +216,26 @@ def test_record_length_is_the_record_grids(duration):
     record by :func:`record_grid`: the same length, on the grid's own edge cases (whole
     multiples of 1 ms, below one sample, zero)."""
     assert run_mod.record_length(duration) == len(run_mod.record_grid(duration))
+
+
+def test_a_gas_peak_above_the_strut_rating_warns_with_its_count_and_value():
+    """finish_run warns where an impact's gas peak passes the strut's rating, naming the
+    rating, its basis, the count of impacts above it (2 of 120, 300, 410 bar against 250)
+    and the highest (410); at or below the rating, or without a gas spring, no warning."""
+    spec = sweep.parse({"schema": sweep.SCHEMA, "model": "seatA-gas", "duration_s": 5.0, "occupant": "rigid",
+                        "params": {"setting_pct": 100.0}, "sea": {"speed_kn": 30.0, "hs_m": 1.0}}, "t")
+
+    def finish(gas, rated):
+        rows = [sweep.ImpactRow(run=0, impact=i, t_s=float(i), deck_peak_g=3.0, duration_ms=100.0, seat_peak_g=2.0,
+                                transmissibility=0.7, dri=5.0, min_spring_length_m=0.3, max_spring_length_m=0.4,
+                                bottoming_events=0, settled=True, gas_peak_bar=g) for i, g in enumerate(gas)]
+        part = sweep.PartOutput(part=0, parts=1, impacts=rows, windows=[], segments=[], simulated_s=[0.0], dt_s=1e-3,
+                                stats={"impact_rate_per_min": 1.0, "a1_10_g": 1.0}, duration_s=0.0, wall_s=0.0,
+                                rated_bar=rated)
+        return [w for w in sweep.finish_run(spec, spec.runs[0], [part]).run.warnings if "gas pressure" in w]
+
+    (w,) = finish([120.0, 300.0, 410.0], (250.0, "a stated default"))
+    assert w.startswith("peak gas pressure above the strut's rated 250 bar (a stated default) in 2 impact(s), "
+                        "up to 410 bar (gas_peak_bar)")
+    assert finish([120.0, 250.0], (250.0, "a stated default")) == []
+    assert finish([None, None], None) == []
