@@ -10,62 +10,62 @@
   <worldbody>
     <site name="R1"/>
     <site name="R2" pos="0 0 0.1"/>
-    <site name="D" pos="0.6 0 -0.25"/>
+    <site name="D" pos="0.65 0 -0.25"/>
     <body name="leaf1_1" pos="0.0375 0 0">
       <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
       <joint name="hinge_leaf1_1" stiffness="5981.33" axis="0 -1 0"/>
-      <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+      <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
       <site name="L1_1" pos="0.0375 0 0"/>
       <site name="leaf1_1_end" pos="0.0375 0 0"/>
       <body name="leaf1_2" pos="0.075 0 0">
         <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
         <joint name="hinge_leaf1_2" stiffness="5981.33" axis="0 -1 0"/>
-        <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+        <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
         <site name="L1_2" pos="0.0375 0 0"/>
         <site name="leaf1_2_end" pos="0.0375 0 0"/>
         <body name="leaf1_3" pos="0.075 0 0">
           <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
           <joint name="hinge_leaf1_3" stiffness="5981.33" axis="0 -1 0"/>
-          <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+          <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
           <site name="L1_3" pos="0.0375 0 0"/>
           <site name="leaf1_3_end" pos="0.0375 0 0"/>
           <body name="leaf1_4" pos="0.075 0 0">
             <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
             <joint name="hinge_leaf1_4" stiffness="5981.33" axis="0 -1 0"/>
-            <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+            <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
             <site name="L1_4" pos="0.0375 0 0"/>
             <site name="leaf1_4_end" pos="0.0375 0 0"/>
             <body name="leaf1_5" pos="0.075 0 0">
               <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
               <joint name="hinge_leaf1_5" stiffness="5981.33" axis="0 -1 0"/>
-              <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+              <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
               <site name="L1_5" pos="0.0375 0 0"/>
               <site name="leaf1_5_end" pos="0.0375 0 0"/>
               <body name="leaf1_6" pos="0.075 0 0">
                 <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
                 <joint name="hinge_leaf1_6" stiffness="5981.33" axis="0 -1 0"/>
-                <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                 <site name="L1_6" pos="0.0375 0 0"/>
                 <site name="leaf1_6_end" pos="0.0375 0 0"/>
                 <body name="leaf1_7" pos="0.075 0 0">
                   <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
                   <joint name="hinge_leaf1_7" stiffness="5981.33" axis="0 -1 0"/>
-                  <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                  <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                   <site name="L1_7" pos="0.0375 0 0"/>
                   <site name="leaf1_7_end" pos="0.0375 0 0"/>
                   <body name="leaf1_8" pos="0.075 0 0">
                     <inertial pos="0.0375 0 0" mass="1.31464" diaginertia="0.000294975 0.000294975 0.000294975"/>
                     <joint name="hinge_leaf1_8" stiffness="5981.33" axis="0 -1 0"/>
-                    <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                    <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                     <site name="T1" pos="0.0375 0 0"/>
                     <site name="leaf1_8_end" pos="0.0375 0 0"/>
                     <body name="frame1" pos="0.0375 0 0">
-                      <inertial pos="0 0 0.05" mass="88" diaginertia="8.8e-05 8.8e-05 8.8e-05"/>
+                      <inertial pos="0.05 0 0.05" mass="88" diaginertia="8.8e-05 8.8e-05 8.8e-05"/>
                       <joint name="hinge_frame1" axis="0 -1 0"/>
-                      <geom size="0.0024 0.025" pos="0 0 0.025" quat="0 1 0 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
-                      <geom size="0.006" pos="0 0 0.05" contype="0" conaffinity="0" rgba="0.8 0.3 0.3 1" mass="0"/>
-                      <site name="S" pos="0 0 0.05"/>
-                      <site name="frame1_end" pos="0 0 0.05"/>
+                      <geom size="0.0026 0.0353553" pos="0.025 0 0.025" quat="0.382683 0 -0.92388 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                      <geom size="0.0065" pos="0.05 0 0.05" contype="0" conaffinity="0" rgba="0.8 0.3 0.3 1" mass="0"/>
+                      <site name="S" pos="0.05 0 0.05"/>
+                      <site name="frame1_end" pos="0.05 0 0.05"/>
                     </body>
                   </body>
                 </body>
@@ -78,49 +78,49 @@
     <body name="leaf2_1" pos="0.0375 0 0.1">
       <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
       <joint name="hinge_leaf2_1" stiffness="5981.33" axis="0 -1 0"/>
-      <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+      <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
       <site name="L2_1" pos="0.0375 0 0"/>
       <site name="leaf2_1_end" pos="0.0375 0 0"/>
       <body name="leaf2_2" pos="0.075 0 0">
         <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
         <joint name="hinge_leaf2_2" stiffness="5981.33" axis="0 -1 0"/>
-        <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+        <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
         <site name="L2_2" pos="0.0375 0 0"/>
         <site name="leaf2_2_end" pos="0.0375 0 0"/>
         <body name="leaf2_3" pos="0.075 0 0">
           <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
           <joint name="hinge_leaf2_3" stiffness="5981.33" axis="0 -1 0"/>
-          <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+          <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
           <site name="L2_3" pos="0.0375 0 0"/>
           <site name="leaf2_3_end" pos="0.0375 0 0"/>
           <body name="leaf2_4" pos="0.075 0 0">
             <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
             <joint name="hinge_leaf2_4" stiffness="5981.33" axis="0 -1 0"/>
-            <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+            <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
             <site name="L2_4" pos="0.0375 0 0"/>
             <site name="leaf2_4_end" pos="0.0375 0 0"/>
             <body name="leaf2_5" pos="0.075 0 0">
               <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
               <joint name="hinge_leaf2_5" stiffness="5981.33" axis="0 -1 0"/>
-              <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+              <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
               <site name="L2_5" pos="0.0375 0 0"/>
               <site name="leaf2_5_end" pos="0.0375 0 0"/>
               <body name="leaf2_6" pos="0.075 0 0">
                 <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
                 <joint name="hinge_leaf2_6" stiffness="5981.33" axis="0 -1 0"/>
-                <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                 <site name="L2_6" pos="0.0375 0 0"/>
                 <site name="leaf2_6_end" pos="0.0375 0 0"/>
                 <body name="leaf2_7" pos="0.075 0 0">
                   <inertial pos="0.0375 0 0" mass="0.62928" diaginertia="0.000294975 0.000294975 0.000294975"/>
                   <joint name="hinge_leaf2_7" stiffness="5981.33" axis="0 -1 0"/>
-                  <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                  <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                   <site name="L2_7" pos="0.0375 0 0"/>
                   <site name="leaf2_7_end" pos="0.0375 0 0"/>
                   <body name="leaf2_8" pos="0.075 0 0">
                     <inertial pos="0.0375 0 0" mass="1.31464" diaginertia="0.000294975 0.000294975 0.000294975"/>
                     <joint name="hinge_leaf2_8" stiffness="5981.33" axis="0 -1 0"/>
-                    <geom size="0.0024 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
+                    <geom size="0.0026 0.01875" pos="0.01875 0 0" quat="0.707107 0 -0.707107 0" type="capsule" contype="0" conaffinity="0" rgba="0.6 0.6 0.65 1" mass="0"/>
                     <site name="T2" pos="0.0375 0 0"/>
                     <site name="leaf2_8_end" pos="0.0375 0 0"/>
                   </body>
@@ -134,7 +134,7 @@
   </worldbody>
 
   <tendon>
-    <spatial name="link_frame2" springlength="0.05">
+    <spatial name="link_frame2" springlength="0.0707107">
       <site site="S"/>
       <site site="T2"/>
     </spatial>

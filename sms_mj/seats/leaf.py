@@ -14,7 +14,8 @@ MuJoCo (the rigid finite element method, a hinge EI/ℓ at each element's midpoi
 
 Assumptions (our choices: the thesis gives no geometry): leaves horizontal, 0.10 m apart, roots
 clamped at x = 0; a rigid frame between the tips with the seat node S (18 kg + occupant) at its
-middle, 1 kg at each tip; damper c = 800 N·s/m from a deck node 0.3 m below S; a cubic stop after
+middle height (seat C: 50 mm forward of the tips, FRAME_OFFSET_C, so that its pinned bar
+triangle is rigid), 1 kg at each tip; damper c = 800 N·s/m from a deck node 0.3 m below S; a cubic stop after
 the static sag plus the stroke (150 / 200 mm), 1e6 N/m over 4 mm; seat C four plates per leaf.
 Assumption: density 1900 kg/m³ (glass/epoxy, our value); n = 24 elements per leaf for seat B.
 Departure (MuJoCo only): the hinge correction makes the chain's bending compliance exact.
@@ -34,6 +35,10 @@ from sms_mj.errors import InputError
 LeafSeat = Literal["seatB", "seatC"]
 
 LENGTH, WIDTH, SPACING = 0.6, 0.15, 0.10
+# seat C: the seat node S stands this far forward of the tips' line (m), so that the pinned
+# frame T1-S-T2 is a rigid bar triangle; on the tips' line its three bars are collinear and
+# S can sway fore and aft at no first-order stiffness (a mechanism for bar elements)
+FRAME_OFFSET_C = 0.05
 RHO = 1900.0
 STROKES = {"seatB": 0.150, "seatC": 0.200}
 PLATES = {"seatB": 1, "seatC": 4}
@@ -108,7 +113,8 @@ def document(name: LeafSeat = "seatB", *, n: int | None = None, occupant_kg: flo
             nodes.append({"name": nm, "x": LENGTH * k / n, "y": y})
             els.append((leaf, {"name": f"leaf{leaf}_{k}", "nodes": [prev, nm]} | beam))
             prev = nm
-    nodes.append({"name": "S", "x": LENGTH, "y": 0.5 * SPACING})
+    x_s = LENGTH + (FRAME_OFFSET_C if name == "seatC" else 0.0)
+    nodes.append({"name": "S", "x": x_s, "y": 0.5 * SPACING})
     # order: leaf 1, the frame, leaf 2 (its last element closes the loop at T2)
     elements = [e for lf, e in els if lf == 1]
     if name == "seatB":
@@ -128,7 +134,7 @@ def document(name: LeafSeat = "seatB", *, n: int | None = None, occupant_kg: flo
     d0 = 0.3
     lmin, lmax = d0 - drop - STOP_ZONE, d0 + 0.5
     l0 = 0.5 * (lmin + lmax)
-    nodes.append({"name": "D", "x": LENGTH, "y": 0.5 * SPACING - d0, "fix": ["u", "v"]})
+    nodes.append({"name": "D", "x": x_s, "y": 0.5 * SPACING - d0, "fix": ["u", "v"]})
     elements += [{"name": "damper", "type": "damper", "nodes": ["D", "S"], "c": 800.0},
                  {"name": "stops", "type": "spring-bottoming", "nodes": ["D", "S"], "k0": 1.0, "L0": l0,
                   "L_min": lmin, "L_max": lmax, "delta_min": STOP_ZONE / (l0 - lmin),
