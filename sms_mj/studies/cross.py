@@ -68,9 +68,12 @@ TOLERANCES: dict[str, dict[str, tuple[float, float]]] = {
               "peak_vertical_unfiltered_g": (0.15, _ACC_FLOOR_G), "dri": (0.015, _ACC_FLOOR_G),
               "R": (0.04, _R_FLOOR), "Sed_MPa": (0.04, _SED_FLOOR_MPA), "spring_length_m": (0.0, 2e-3),
               "time_of_peak_s": (0.0, 1e-3)},
-    # seat C (8 rigid elements per leaf): twice the largest disagreement observed over the suite
+    # seat C (8 rigid elements per leaf): twice the largest disagreement observed over the suite;
+    # the unfiltered peak twice the 2.9 % of the record case with the published occupant, the
+    # largest since the frame became a rigid triangle (docs/validation.md; 15 % before, twice
+    # the 7.5 % of the degenerate frame's sway)
     "seatC": {"peak_vertical_g": (0.01, _ACC_FLOOR_G), "peak_horizontal_g": (0.025, _ACC_FLOOR_G),
-              "peak_vertical_unfiltered_g": (0.15, _ACC_FLOOR_G), "dri": (0.01, _ACC_FLOOR_G),
+              "peak_vertical_unfiltered_g": (0.06, _ACC_FLOOR_G), "dri": (0.01, _ACC_FLOOR_G),
               "R": (0.01, _R_FLOOR), "Sed_MPa": (0.01, _SED_FLOOR_MPA), "spring_length_m": (0.0, 1.6e-3),
               "time_of_peak_s": (0.0, 2e-3)},
 }

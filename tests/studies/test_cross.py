@@ -27,7 +27,7 @@ TOLERANCES = {
               "peak_vertical_unfiltered_g": [0.15, 0.01], "dri": [0.015, 0.01], "R": [0.04, 0.001],
               "Sed_MPa": [0.04, 0.003], "spring_length_m": [0.0, 2e-3], "time_of_peak_s": [0.0, 1e-3]},
     "seatC": {"peak_vertical_g": [0.01, 0.01], "peak_horizontal_g": [0.025, 0.01],
-              "peak_vertical_unfiltered_g": [0.15, 0.01], "dri": [0.01, 0.01], "R": [0.01, 0.001],
+              "peak_vertical_unfiltered_g": [0.06, 0.01], "dri": [0.01, 0.01], "R": [0.01, 0.001],
               "Sed_MPa": [0.01, 0.003], "spring_length_m": [0.0, 1.6e-3], "time_of_peak_s": [0.0, 2e-3]},
 }
 # the time of the vertical peak is compared where the FEM's filtered vertical peak reaches 0.5 g
