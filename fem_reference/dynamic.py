@@ -29,7 +29,7 @@ from scipy import linalg
 from scipy.integrate import solve_ivp
 
 from .errors import ConvergenceError, StructureError
-from .static import model_with_loads, solve as solve_static
+from .static import model_with_loads, rest as static_rest
 
 
 @dataclass
@@ -146,15 +146,7 @@ def simulate(model, motion=None, *, duration, dt=1e-3, method="radau", alpha=-0.
     if q0 is None:
         q0 = np.zeros(model.ndof)
         if start == "static":
-            loaded = model_with_loads(model, P=np.zeros(model.ndof))
-            # a seat file is drawn near its rest state: Newton at full gravity from it first,
-            # then load control (a preloaded spring on a stop has no equilibrium at λ = 0),
-            # then arc-length control to λ = 1
-            st = solve_static(loaded, control="load", steps=1)
-            if not st.converged:
-                st = solve_static(loaded, control="load", steps=10)
-            if not st.converged:  # a limit point on the way, or a one-sided contact the iterates open
-                st = solve_static(loaded, control="arc-length", steps=10)
+            st = static_rest(model_with_loads(model, P=np.zeros(model.ndof)))
             if not st.converged:
                 raise ConvergenceError(f"{model.structure.path}: no static equilibrium under gravity to start from "
                                        f"({st.message})")

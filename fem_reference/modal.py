@@ -2,6 +2,7 @@
 
 (K_T − ω² M) φ = 0 on the free dofs, K_T the tangent at the equilibrium under gravity (and
 the loads, with ``about = "static"``; the geometric stiffness of the preload is included).
+The equilibrium is :func:`fem_reference.static.rest`'s, the one a dynamic run starts from.
 Free dofs without mass are condensed statically (exact for massless dofs):
 K* = K_mm − K_m0 K_00⁻¹ K_0m.  Returns frequencies in Hz, ascending, and mode shapes.
 """
@@ -13,7 +14,7 @@ import numpy as np
 from scipy import linalg
 
 from .errors import ConvergenceError, StructureError
-from .static import solve as solve_static
+from .static import rest as static_rest
 
 
 @dataclass
@@ -29,7 +30,7 @@ def modes(model, *, count=6, about="static"):
     """Lowest ``count`` natural frequencies.  Returns :class:`ModalResult`."""
     q = np.zeros(model.ndof)
     if about == "static":
-        st = solve_static(model, control="load", steps=10)
+        st = static_rest(model)  # the equilibrium a dynamic run starts from
         if not st.converged:
             raise ConvergenceError(f"{model.structure.path}: no static equilibrium for the modal analysis "
                                    f"({st.message})")

@@ -197,6 +197,21 @@ def displacement_control(model, dof, value, *, q0=None, lam0=0.0, tol=1e-10, max
     return q, lam, False
 
 
+def rest(model):
+    """The static equilibrium of ``model`` under its own loads (gravity and P), found as a
+    seat file is drawn: near its rest state.  Newton at the full load from the drawn state
+    first, then load control in ten steps (a preloaded spring on a stop has no equilibrium at
+    λ = 0, so the path must start loaded), then arc-length control to λ = 1 (a limit point on
+    the way, or a one-sided contact the iterates open).  Returns the first converged
+    :class:`StaticResult`, or the last one tried (``converged`` False) where none converges."""
+    st = solve(model, control="load", steps=1)
+    if not st.converged:
+        st = solve(model, control="load", steps=10)
+    if not st.converged:
+        st = solve(model, control="arc-length", steps=10)
+    return st
+
+
 def model_with_loads(model, *, P):
     """A shallow copy of ``model`` with a different load vector P (ndof,)."""
     m = object.__new__(Model)

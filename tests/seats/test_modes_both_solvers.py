@@ -8,11 +8,12 @@ reference FEM's eigen-analysis (two solvers written apart from one structure fil
   modes (docs/validation.md).
 A structural mechanism that one solver resolves and the other does not fails either check:
 seat C's frame, with its three bars collinear, gave the FEM a 2.03 Hz sway mode and a first
-mode of 1.764 Hz against MuJoCo's 1.874 Hz.
+mode of 1.764 Hz against MuJoCo's 1.874 Hz.  Both take the rest a dynamic run starts from
+(the FEM's :func:`fem_reference.static.rest`): seat A coil's load-controlled path from the
+unloaded state met a limit point, and ``sms-mj modes --seat seatA-coil`` exited 2.
 """
 import pytest
 
-from fem_reference.errors import ConvergenceError
 from sms_mj import seats
 from sms_mj.engine.modes import linearised_modes
 from sms_mj.models import seat_model
@@ -22,10 +23,7 @@ from sms_mj.studies.cross import fem_frequencies
 @pytest.mark.parametrize("name", sorted(seats.SEATS))
 def test_modes_agree_between_the_solvers(name):
     st = seats.load(name)
-    try:
-        fem = fem_frequencies(st, count=3)
-    except ConvergenceError as e:  # the FEM's load-controlled static solve stops at a limit point
-        pytest.skip(f"the FEM finds no unloaded rest for its modes: {e}")
+    fem = fem_frequencies(st, count=3)
     mj = linearised_modes(seat_model(st))["undamped_hz"]
     if fem[0] < 1e-6:  # a free mechanism at rest (the identified coil seat): both see it
         assert mj[0] < 1e-3
