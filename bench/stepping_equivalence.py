@@ -46,6 +46,7 @@ LEGACY_PULSES = (DESIGN_PULSES[0], DESIGN_PULSES[4], DESIGN_PULSES[7])
 
 def _sweep_spec(duration, seed=None, **over):
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
+    d.update(occupant="rigid", belted=False)  # the seat's own stepping: the rigid occupant unless named
     if seed is not None:
         d["seed"] = seed
     d.update({k: v for k, v in over.items() if k not in ("params", "sea")})

@@ -54,10 +54,11 @@ EFF_DURATION_S = 600.0  # s of sea per run there: the default sweep's own
 OCCUPANT = "boileau-rakheja"  # the published occupant (sms_mj.occupants.DEFAULT), measured beside the rigid one
 
 
-def spec(duration_s=300.0, occupant=None):
+def spec(duration_s=300.0, occupant="rigid"):
+    """The default sweep's seat and sea with ``occupant``, unbelted (the default sweep names
+    the published occupant belted; the bench measures the rigid one beside it)."""
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
-    return sweep.parse({**d, "duration_s": duration_s, "seed": 11, **({"occupant": occupant} if occupant else {})},
-                       "bench")
+    return sweep.parse({**d, "duration_s": duration_s, "seed": 11, "occupant": occupant, "belted": False}, "bench")
 
 
 def one_worker(paths):

@@ -79,16 +79,21 @@ def _model_args(p: argparse.ArgumentParser) -> None:
 
 
 def occupant_args(p: argparse.ArgumentParser, *, where: str = "") -> None:
-    """--occupant, --equipment-kg and --belted (the seat commands, sweep and recommend)."""
+    """--occupant, --equipment-kg and --belted / --no-belted (the seat commands, sweep and
+    recommend).  ``where``: the seat commands' prefix ("with --seat: "); without it the
+    options replace a sweep file's keys."""
+    sweep_file = not where
+    default = "the sweep file's, else boileau-rakheja" if sweep_file else "rigid"
     p.add_argument("--occupant", help=f"{where}the person on the seat: rigid (the seat's welded mass) or a published "
-                                      "seated-human model, boileau-rakheja (docs/occupant.md); the default is rigid "
-                                      "for one run and boileau-rakheja for a sweep")
+                                      f"seated-human model, boileau-rakheja (docs/occupant.md); default {default}")
     p.add_argument("--equipment-kg", type=finite, help=f"{where}carried equipment (helmet, armour, lifejacket), "
                                                        "kg (0–60)")
-    p.add_argument("--belted", action="store_true", default=None,
-                   help=f"{where}a lap belt (a segmented --occupant only)")
-    p.add_argument("--no-belted", dest="belted", action="store_false", default=None,
-                   help=f"{where}no lap belt, whatever the sweep file says")
+    belt = p.add_mutually_exclusive_group()
+    belt.add_argument("--belted", action="store_true", default=None,
+                      help=f"{where}a lap belt (a segmented occupant only)")
+    belt.add_argument("--no-belted", dest="belted", action="store_false", default=None,
+                      help=f"{where}no lap belt" + (" (over the sweep file's belted = true)" if sweep_file else
+                                                    " (the default)"))
 
 
 def occupant_options(a: argparse.Namespace) -> dict[str, Any]:

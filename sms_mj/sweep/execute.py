@@ -67,6 +67,31 @@ def done_runs(out: str | Path) -> set[int]:
     return {int(p.stem.split("-")[1]) for p in d.glob("run-*.json")} if d.exists() else set()
 
 
+def _check_done(spec: SweepSpec, out: Path, done: set[int]) -> None:
+    """InputError where a finished run in ``out`` is not this sweep's run of that number (other
+    parameters or another seed): the folder holds another sweep's results, which a resume
+    would mix into this one's."""
+    from sms_mj.errors import InputError
+
+    for r in spec.runs:
+        if r.run not in done:
+            continue
+        path = out / "runs" / f"run-{r.run:05d}.json"
+        try:
+            row = json.loads(path.read_text())
+        except (OSError, ValueError):
+            raise InputError(f"{path}: not a finished run's record; remove the folder {out} or give another "
+                             "--out") from None
+        stored = {k[len("param_"):]: v for k, v in row.items() if k.startswith("param_")}
+        want = dict(r.params)
+        if stored != want or row.get("seed") != r.seed:
+            keys = sorted(k for k in set(stored) | set(want) if stored.get(k) != want.get(k))
+            what = ", ".join(f"{k} {stored.get(k, '(none)')!r} there, {want.get(k, '(none)')!r} here" for k in keys) \
+                or f"seed {row.get('seed')} there, {r.seed} here"
+            raise InputError(f"--out {out}: run {r.run} there belongs to another sweep ({what}); give a new --out, "
+                             "or remove the folder to run this sweep afresh")
+
+
 @contextmanager
 def executor_for(*, workers: int | None = None, scheduler: str | None = None) -> Iterator[tuple[Executor, int]]:
     """The executor for a sweep: Dask's at ``scheduler``, else a process pool of ``workers``
@@ -174,6 +199,7 @@ def run_sweep(spec: SweepSpec | str | Path, out: str | Path, *, workers: int | N
     spec = dataclasses.replace(spec, stepping=stepping)
     out = Path(out)
     done = done_runs(out)
+    _check_done(spec, out, done)
     todo = [r for r in spec.runs if r.run not in done]
     t0 = time.perf_counter()
     n_imp = 0

@@ -246,12 +246,12 @@ def _p99(values: Sequence[float]) -> float:
 
 def _column_by_run(impacts: pa.Table | None, column: str) -> dict[int, list[float]]:
     """An optional impact column's values per run, {run: [value]}, leaving out None and NaN
-    (empty where the table lacks the column)."""
+    (inf stays: a closed gas column's pressure); empty where the table lacks the column."""
     out: dict[int, list[float]] = {}
     if impacts is None or column not in impacts.column_names:
         return out
     for run, v in zip(impacts.column("run").to_pylist(), impacts.column(column).to_pylist()):
-        if v is not None and math.isfinite(v):
+        if v is not None and not math.isnan(v):
             out.setdefault(run, []).append(v)
     return out
 

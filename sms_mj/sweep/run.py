@@ -362,12 +362,18 @@ def _simulate_part(spec: SweepSpec, run: Run, part: int, parts: int) -> PartOutp
                 topping_events=topping_events(res.events, 0.0, float(times[i]),
                                               min(float(times[i] + durs[i]) + REBOUND_S, hi)),
                 seat_peak_unfiltered_g=float(seat[m].max() / G),
-                gas_peak_bar=None if gas is None else float(np.nanmax(gas[m]) / 1e5),
+                gas_peak_bar=None if gas is None else _gas_peak_bar(gas[m]),
                 **_body_peaks(body, m)))
     rated = rated_pressure(model) if any(el.law == "gas_spring" for el in model.elements) else None
     return PartOutput(part=part, parts=parts, impacts=rows, windows=done, segments=segments, simulated_s=simulated,
                       dt_s=dt, stats=source.stats, duration_s=duration, wall_s=time.perf_counter() - t_run,
                       rated_bar=rated)
+
+
+def _gas_peak_bar(p: np.ndarray) -> float:
+    """The highest of pressures ``p`` (Pa) in bar; inf where the gas column closed (a NaN
+    sample: no finite pressure), which is above any rating."""
+    return math.inf if np.isnan(p).any() else float(p.max() / 1e5)
 
 
 def _gas_history(res) -> np.ndarray | None:
@@ -449,12 +455,13 @@ def _finish_run(spec: SweepSpec, run: Run, parts: list[PartOutput]) -> RunOutput
     if len(rows) > 1:
         warnings.append("DRI: a single-shock criterion, not validated for repeated impacts (thesis 3.4.2); read it "
                         "per impact")
-    gas = [r.gas_peak_bar for r in rows if r.gas_peak_bar is not None]
     rated = parts[0].rated_bar
-    if gas and rated is not None and max(gas) > rated[0]:
-        warnings.append(f"peak gas pressure above the strut's rated {rated[0]:.0f} bar ({rated[1]}) in "
-                        f"{sum(g > rated[0] for g in gas)} impact(s), up to {max(gas):.0f} bar (gas_peak_bar): "
-                        "beyond the rating the number is an idealisation, not a strut that would survive")
+    if rated is not None and any(r.gas_peak_bar is not None and r.gas_peak_bar > rated[0] for r in rows):
+        # one text per strut, so that the summary lists it once; the impacts' gas_peak_bar
+        # say which and how far (inf: the gas column closed)
+        warnings.append(f"peak gas pressure above the strut's rated {rated[0]:.0f} bar ({rated[1]}) in some "
+                        "impacts (gas_peak_bar; gas_peak_max_bar in the summary): beyond the rating the number "
+                        "is an idealisation, not a strut that would survive")
     run_row = RunRow(
         run=run.run, seed=run.seed, repeat=run.repeat, params=dict(run.params),
         sea={k: v for k, v in sea.items() if v is not None and k != "units"}, impacts=len(rows),

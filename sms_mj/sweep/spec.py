@@ -239,7 +239,8 @@ def parse(d: Any, source: str = "<sweep>", *, allow_large: bool = False) -> Swee
     sea = _sea(d.get("sea", {}), source, err)
     exposure = _exposure(d.get("exposure", {}), source, err)
     params = {k: v for k, v in d.get("params", {}).items() if k != "model"}
-    body = _occupant_keys(d, params, all(m in seats.SEATS for m in top["models"]), err)
+    is_seat = [m in seats.SEATS for m in top["models"]]
+    body = _occupant_keys(d, params, all(is_seat), any(is_seat), err)
     grid = _grid(params, top["design"], err)
     design, samples, repeats, duration = top["design"], top["samples"], top["repeats"], top["duration_s"]
     # the size of the job, before anything is built
@@ -261,7 +262,7 @@ def parse(d: Any, source: str = "<sweep>", *, allow_large: bool = False) -> Swee
                 sea_state_of(pt, duration_s=float(duration), seed=0)
             except InputError as e:
                 raise InputError(f"{source}, [sea]: {e}") from None
-    points = _design_points(grid, body, top["models"], design, samples, top["seed"])
+    points = _design_points(grid, body, top["models"], design, samples, top["seed"], set(seats.SEATS))
     runs = _run_list(points, sea_points, repeats, top["seed"], top["crn"])
     _check_models(points, top["model"], source)
     given = {k: d.get(k) for k in ("occupant", "equipment_kg", "belted")}
@@ -330,15 +331,17 @@ def _top_level(d: dict, err: Err) -> dict:
             "design": design, "samples": samples, "repeats": repeats, "seed": seed}
 
 
-def _axis(err: Err, table: str, k: str, v: Any, *, kinds: tuple[Literal["number", "name"], ...]) -> tuple:
-    """A value or a non-empty list of values, each a finite number ('number') or a name
-    ('name') as ``kinds`` allows; returns the values as a tuple."""
+def _axis(err: Err, table: str, k: str, v: Any, *, kinds: tuple[Literal["number", "name", "bool"], ...]) -> tuple:
+    """A value or a non-empty list of values, each a finite number ('number'), a name
+    ('name') or true/false ('bool') as ``kinds`` allows; returns the values as a tuple."""
     vals = v if isinstance(v, list) else [v]
     if not vals:
         raise err(table, k, "an empty list: give at least one value")
     for x in vals:
-        if not (("number" in kinds and _is_number(x)) or ("name" in kinds and isinstance(x, str) and x)):
-            want = " or ".join({"number": "a finite number", "name": "a name"}[q] for q in kinds)
+        if not (("number" in kinds and _is_number(x)) or ("name" in kinds and isinstance(x, str) and x)
+                or ("bool" in kinds and isinstance(x, bool))):
+            want = " or ".join({"number": "a finite number", "name": "a name", "bool": "true or false"}[q]
+                               for q in kinds)
             raise err(table, k, f"{x!r} is not {want}" + (" (nor a list of them)" if isinstance(v, list) else ""))
     return tuple(vals)
 
@@ -407,15 +410,17 @@ def _grid(params: dict, design: Design, err: Err) -> dict[str, tuple[Value, ...]
                 raise err("[params]", k, "a random range is {min = a, max = b}, finite numbers with a ≤ b")
             grid[k] = Range(min=v["min"], max=v["max"])
         else:
-            grid[k] = _axis(err, "[params]", k, v, kinds=("number", "name"))
+            grid[k] = _axis(err, "[params]", k, v, kinds=("bool",) if k == "belted" else ("number", "name"))
     return grid
 
 
 def _design_points(grid: dict, body: dict, models: list[str], design: Design, samples: int,
-                   seed: int) -> list[dict[str, Value]]:
+                   seed: int, seat_names: set[str]) -> list[dict[str, Value]]:
     """The design points in design order: the grid's every combination, or ``samples`` draws
-    (a generator seeded with ``seed``: a range uniform, a list one of its values), each with
-    the occupant keys ``body``; the seats compared (``models``) outermost."""
+    (a generator seeded with ``seed``: a range uniform, a list one of its values), each point
+    of a seat (a model in ``seat_names``) with the occupant keys ``body`` (a top-level belt
+    only on a segmented occupant: it belts those that can wear one); the models compared
+    (``models``) outermost."""
     rng = np.random.default_rng(seed)
     points = []
     if design == "grid":
@@ -430,11 +435,14 @@ def _design_points(grid: dict, body: dict, models: list[str], design: Design, sa
                 else:
                     pt[k] = v[int(rng.integers(len(v)))]
             points.append(pt)
+    points = [{"model": m, **pt} for m in models for pt in points] if len(models) > 1 else points
     for pt in points:
+        if str(pt.get("model", models[0])) not in seat_names:
+            continue
         for k, v in body.items():
+            if k == "belted" and pt.get("occupant", body.get("occupant", "rigid")) == "rigid":
+                continue
             pt.setdefault(k, v)
-    if len(models) > 1:
-        points = [{"model": m, **pt} for m in models for pt in points]
     return points
 
 
@@ -478,18 +486,24 @@ def run_model(spec: SweepSpec, run: Run) -> tuple[str, dict[str, Value]]:
     return model_of(spec.model, run.params)
 
 
-def _occupant_keys(d: dict, params: dict, is_seat: bool, err: Err) -> dict[str, Value]:
+def _occupant_keys(d: dict, params: dict, all_seats: bool, any_seat: bool, err: Err) -> dict[str, Value]:
     """The top-level occupant keys of a sweep, checked, as the parameters every design point of
     a seat gets ({"occupant": name, "equipment_kg": kg, "belted": bool}, each only where it
-    applies; none for the rigid occupant the file's seat already carries).  A seat sweep that
-    names no occupant gets ``SWEEP_OCCUPANT``; a model that is not a seat takes none of them."""
+    applies; none for the rigid occupant the file's seat already carries).  A seat that names
+    no occupant gets ``SWEEP_OCCUPANT``; a model that is not a seat takes none of them
+    (``all_seats``/``any_seat``: whether all or any of the sweep's models are seats; occupant
+    keys in ``[params]`` need all, top-level ones any; ``belted = false`` asks for nothing)."""
     from sms_mj import occupants
 
-    given = {k: d[k] for k in ("occupant", "equipment_kg", "belted") if k in d}
-    if not is_seat:
-        if given or any(k in params for k in ("occupant", "equipment_kg", "belted")):
-            k = next(iter(given), None) or next(k for k in ("occupant", "equipment_kg", "belted") if k in params)
-            return _refuse(err, k, "this model cannot carry an occupant: occupants ride on seats (sms-mj seats)")
+    keys = ("occupant", "equipment_kg", "belted")
+    given = {k: d[k] for k in keys if k in d and not (k == "belted" and d[k] is False and not any_seat)}
+    in_params = [k for k in keys if k in params]
+    if not any_seat or (in_params and not all_seats):
+        if given or in_params:
+            k = next(iter(given), None) or in_params[0]
+            return _refuse(err, k, "this model cannot carry an occupant: occupants ride on seats (sms-mj seats)"
+                           if not any_seat else "a sweep over seats and other models takes occupant keys at the "
+                           "top level only (they apply to its seats)")
         return {}
     for k in given:
         if k in params:
@@ -533,9 +547,11 @@ def build_model(name: str, params: Mapping[str, Value]) -> tuple[Any, str]:
         raise InputError(f"[params] {bad[0]!r}: a library seat takes {', '.join(SEAT_PARAMS)} (edit a copy of its "
                          "file for other parameters)")
     given = cast("Mapping[str, Any]", params)  # the values as the file gave them: seats.load checks each
+    if not isinstance(given.get("belted", False), bool):
+        raise InputError(f"[params] 'belted': accepted true or false (got {given['belted']!r})")
     st = seats.load(name, setting_pct=given.get("setting_pct"), occupant_kg=given.get("occupant_kg"),
                     occupant=given.get("occupant"), equipment_kg=given.get("equipment_kg"),
-                    belted=bool(given.get("belted")))
+                    belted=given.get("belted", False))
     from sms_mj.models.from_structure import seat_from_structure
 
     return seat_from_structure(st), st.seat["spring"]

@@ -357,7 +357,8 @@ def test_sea_window_with_a_sharp_deck_feature_matches_reference():
     from sms_mj.sweep.spec import build_model
 
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
-    spec = sweep.parse({**d, "duration_s": 300.0, "seed": 11, "sea": {**d["sea"], "speed_kn": 35.0}}, "test")
+    spec = sweep.parse({**d, "duration_s": 300.0, "seed": 11, "occupant": "rigid", "belted": False,
+                        "sea": {**d["sea"], "speed_kn": 35.0}}, "test")
     run = spec.runs[3]
     src = deck_source(spec, run)
     model, _ = build_model(spec.model, run.params)
@@ -504,7 +505,7 @@ def test_closures_follow_the_step_under_a_bottoming_spike():
 
     d = tomllib.loads(sweep.DEFAULT_SWEEP.read_text())
     d.update(duration_s=300.0, params={"setting_pct": [25.0, 37.5, 50.0], "occupant_kg": 90.0},
-             sea={**d["sea"], "hs_m": 1.5, "speed_kn": 35.0})
+             sea={**d["sea"], "hs_m": 1.5, "speed_kn": 35.0}, occupant="rigid", belted=False)
     spec = sweep.parse(d, "test")
     run = spec.runs[1]
     src = deck_source(spec, run)

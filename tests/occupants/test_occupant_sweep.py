@@ -70,6 +70,32 @@ def test_a_sweep_that_names_no_occupant_takes_the_published_one():
     assert [r.params["occupant"] for r in swept.runs] == ["rigid", "boileau-rakheja"]
 
 
+def test_belted_as_a_params_axis_and_a_top_level_belt_over_swept_occupants():
+    """belted in [params] is true/false (a string is refused by name, never read as a truth
+    value); a top-level belt over swept occupants belts those that can wear one; a sweep of
+    seats and other models gives the seats the published occupant and the others none, and
+    takes no occupant keys in [params]; belted = false asks nothing of a model that is not a seat."""
+    axis = sweep.parse({**BASE, "params": {**BASE["params"], "belted": [False, True]}}, "t")
+    assert [r.params["belted"] for r in axis.runs] == [False, True]
+    assert all(r.params["occupant"] == "boileau-rakheja" for r in axis.runs)
+    with pytest.raises(InputError, match=r"\[params\], key 'belted': 'false' is not true or false"):
+        sweep.parse({**BASE, "params": {**BASE["params"], "belted": "false"}}, "t")
+    both = sweep.parse({**BASE, "belted": True,
+                        "params": {**BASE["params"], "occupant": ["rigid", "boileau-rakheja"]}}, "t")
+    assert [(r.params["occupant"], r.params.get("belted")) for r in both.runs] == [("rigid", None),
+                                                                                  ("boileau-rakheja", True)]
+    bare = {k: v for k, v in BASE.items() if k != "model"}
+    mixed = sweep.parse({**bare, "params": {"model": ["seatA-gas", "sdof"]}}, "t")
+    assert [(r.params["model"], r.params.get("occupant")) for r in mixed.runs] == [("seatA-gas", "boileau-rakheja"),
+                                                                                    ("sdof", None)]
+    with pytest.raises(InputError, match="occupant keys at the top level only"):
+        sweep.parse({**bare, "params": {"model": ["seatA-gas", "sdof"], "occupant": "rigid"}}, "t")
+    sdof = {**BASE, "model": "sdof", "params": {}}
+    assert all("belted" not in r.params for r in sweep.parse({**sdof, "belted": False}, "t").runs)
+    with pytest.raises(InputError, match="cannot carry an occupant"):
+        sweep.parse({**sdof, "belted": True}, "t")
+
+
 def test_the_embedded_default_carries_the_belted_published_occupant():
     """`sms-mj sweep` without a file: the published occupant, belted; --no-belted drops the
     belt, and --occupant rigid needs --no-belted, which the refusal names."""
@@ -80,7 +106,7 @@ def test_the_embedded_default_carries_the_belted_published_occupant():
     assert all(r.params["occupant"] == "boileau-rakheja" and r.params["belted"] is True for r in spec.runs)
     assert all(r.params["belted"] is False for r in sweep.load(default, belted=False).runs)
     rigid = sweep.load(default, occupant="rigid", belted=False).runs
-    assert all("occupant" not in r.params and r.params["belted"] is False for r in rigid)
+    assert all("occupant" not in r.params and "belted" not in r.params for r in rigid)
     with pytest.raises(InputError, match=r"key 'belted': belted: the rigid occupant .*--no-belted"):
         sweep.load(default, occupant="rigid")
 

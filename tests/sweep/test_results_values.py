@@ -197,8 +197,8 @@ def test_summary_columns_without_an_occupant_and_summary_lines_align():
 
 def test_pan_and_gas_columns_from_the_impact_rows():
     """The pan's unfiltered p99 and the highest gas pressure over a point's impacts, leaving
-    out None and NaN (a zero gas column): by hand, pan [2, 4, 10] at 99 % → 4 + 0.98·6 =
-    9.88 g; gas [150, NaN, 310] → 310 bar.  The text table puts them after VDV and before the
+    out None and NaN: by hand, pan [2, 4, 10] at 99 % → 4 + 0.98·6 = 9.88 g; gas [150, NaN,
+    310] → 310 bar, and with a closed column (inf: no finite pressure) inf.  The text table puts them after VDV and before the
     occupant's three; a point without them reads "–"."""
     imp = pa.table({"run": [0, 0, 0, 1], "seat_peak_g": [1.0, 1.0, 1.0, 1.0], "bottoming_events": [0, 0, 0, 0],
                     "seat_peak_unfiltered_g": [2.0, 10.0, 4.0, None],
@@ -206,6 +206,8 @@ def test_pan_and_gas_columns_from_the_impact_rows():
     row = results.table([{"run": 0, "impacts": 3}], imp)[0]
     assert row["seat_peak_unfiltered_p99_g"] == pytest.approx(9.88, abs=1e-12)
     assert row["gas_peak_max_bar"] == 310.0
+    closed = imp.set_column(4, "gas_peak_bar", pa.array([150.0, float("inf"), 310.0, None]))
+    assert results.table([{"run": 0, "impacts": 3}], closed)[0]["gas_peak_max_bar"] == float("inf")
     assert "gas_peak_max_bar" not in results.table([{"run": 1, "impacts": 1}], imp)[0]
     rows = _table_rows()
     rows[1].update(seat_peak_unfiltered_p99_g=12.345, gas_peak_max_bar=251.6)

@@ -10,6 +10,8 @@ import pyarrow.parquet as pq
 import numpy as np
 import pytest
 
+from sms_mj.errors import InputError
+
 from sms_mj import G, sweep
 from sms_mj.cli import main
 from sms_mj.engine.deck import DeckExcitation
@@ -397,3 +399,21 @@ def test_random_design_draws_inside_its_ranges_and_is_reproducible():
     assert [r.params for r in runs[::2]] == [r.params for r in runs[1::2]]  # repeats share the point
     assert [r.params for r in sweep.parse(d).runs] == [r.params for r in runs]
     assert [r.params for r in sweep.parse({**d, "seed": 5}).runs] != [r.params for r in runs]
+
+
+def test_an_out_folder_of_another_sweep_is_refused_not_mixed(tmp_path):
+    """A finished run in --out whose parameters (or seed) are not this sweep's run of that
+    number is refused by name, before any run: a resume would have mixed two sweeps (an old
+    rigid-occupant default folder under the published occupant's labels). The same sweep
+    resumes."""
+    base = {"schema": sweep.SCHEMA, "model": "sdof", "duration_s": 5.0, "seed": 2,
+            "params": {"fn_hz": 2.0, "zeta": 0.3}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}}
+    sweep.run_sweep(sweep.parse(base, "a"), tmp_path / "o", workers=1, progress=False)
+    before = sorted(p.name for p in (tmp_path / "o").rglob("*"))
+    with pytest.raises(InputError, match=r"--out .*o: run 0 there belongs to another sweep \(fn_hz 2.0 there, 3.0 here\)"):
+        sweep.run_sweep(sweep.parse({**base, "params": {"fn_hz": 3.0, "zeta": 0.3}}, "b"), tmp_path / "o",
+                        workers=1, progress=False)
+    with pytest.raises(InputError, match="another sweep .*seed"):
+        sweep.run_sweep(sweep.parse({**base, "seed": 3}, "c"), tmp_path / "o", workers=1, progress=False)
+    assert sorted(p.name for p in (tmp_path / "o").rglob("*")) == before
+    assert sweep.run_sweep(sweep.parse(base, "a"), tmp_path / "o", workers=1, progress=False).runs_this_call == 0

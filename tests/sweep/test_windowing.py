@@ -2,6 +2,7 @@
 run's record, the impacts' spans and bottoming counts, and a run's record and end state
 against one continuous simulation of the sea's whole deck record."""
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -235,7 +236,10 @@ def test_a_gas_peak_above_the_strut_rating_warns_with_its_count_and_value():
         return [w for w in sweep.finish_run(spec, spec.runs[0], [part]).run.warnings if "gas pressure" in w]
 
     (w,) = finish([120.0, 300.0, 410.0], (250.0, "a stated default"))
-    assert w.startswith("peak gas pressure above the strut's rated 250 bar (a stated default) in 2 impact(s), "
-                        "up to 410 bar (gas_peak_bar)")
+    assert w.startswith("peak gas pressure above the strut's rated 250 bar (a stated default) in some impacts "
+                        "(gas_peak_bar; gas_peak_max_bar in the summary)")
+    assert finish([120.0, math.inf], (250.0, "a stated default")) == [w]  # a closed column: no finite pressure
     assert finish([120.0, 250.0], (250.0, "a stated default")) == []
     assert finish([None, None], None) == []
+    assert run_mod._gas_peak_bar(np.array([1.0e7, np.nan, 2.0e7])) == math.inf
+    assert run_mod._gas_peak_bar(np.array([1.0e7, 2.5e7])) == 250.0
