@@ -85,9 +85,13 @@ def _check_done(spec: SweepSpec, out: Path, done: set[int]) -> None:
         stored = {k[len("param_"):]: v for k, v in row.items() if k.startswith("param_")}
         want = dict(r.params)
         if stored != want or row.get("seed") != r.seed:
+            def show(v: Any) -> str:
+                return "none" if v is None else repr(v)
+
             keys = sorted(k for k in set(stored) | set(want) if stored.get(k) != want.get(k))
-            what = ", ".join(f"{k} {stored.get(k, '(none)')!r} there, {want.get(k, '(none)')!r} here" for k in keys) \
-                or f"seed {row.get('seed')} there, {r.seed} here"
+            # the run record's own column names (param_<key>), as runs.parquet spells them
+            what = "; ".join(f"param_{k}: {show(stored.get(k))} there, {show(want.get(k))} here" for k in keys) \
+                or f"seed: {row.get('seed')} there, {r.seed} here"
             raise InputError(f"--out {out}: run {r.run} there belongs to another sweep ({what}); give a new --out, "
                              "or remove the folder to run this sweep afresh")
 

@@ -410,10 +410,11 @@ def test_an_out_folder_of_another_sweep_is_refused_not_mixed(tmp_path):
             "params": {"fn_hz": 2.0, "zeta": 0.3}, "sea": {"speed_kn": 35.0, "hs_m": 1.0}}
     sweep.run_sweep(sweep.parse(base, "a"), tmp_path / "o", workers=1, progress=False)
     before = sorted(p.name for p in (tmp_path / "o").rglob("*"))
-    with pytest.raises(InputError, match=r"--out .*o: run 0 there belongs to another sweep \(fn_hz 2.0 there, 3.0 here\)"):
+    with pytest.raises(InputError, match=r"--out .*o: run 0 there belongs to another sweep \(param_fn_hz: 2.0 there, "
+                                         r"3.0 here\)"):
         sweep.run_sweep(sweep.parse({**base, "params": {"fn_hz": 3.0, "zeta": 0.3}}, "b"), tmp_path / "o",
                         workers=1, progress=False)
-    with pytest.raises(InputError, match="another sweep .*seed"):
+    with pytest.raises(InputError, match=r"another sweep \(seed: \d+ there, \d+ here\)"):
         sweep.run_sweep(sweep.parse({**base, "seed": 3}, "c"), tmp_path / "o", workers=1, progress=False)
     assert sorted(p.name for p in (tmp_path / "o").rglob("*")) == before
     assert sweep.run_sweep(sweep.parse(base, "a"), tmp_path / "o", workers=1, progress=False).runs_this_call == 0
