@@ -103,10 +103,15 @@ def gas_pressure(el: Element, length: ArrayLike) -> np.ndarray:
         return np.where(col > 0, pc * (ltop / np.where(col > 0, col, 1.0)) ** float(p["gamma"]), np.nan)
 
 
+def gas_pressures(res: Result) -> list[np.ndarray]:
+    """Each gas spring's absolute pressure history in run ``res`` (:func:`gas_pressure` of its
+    lengths), Pa, one (n,) array per gas spring in element order; empty without one."""
+    return [gas_pressure(el, res.lengths[:, i]) for i, el in enumerate(res.model.elements) if el.law == "gas_spring"]
+
+
 def gas_summary(res: Result) -> dict[str, float | tuple[str, ...]]:
     """``peak_gas_pressure_bar`` of the run's gas springs (the highest) and its warning."""
-    peaks = [float(np.nanmax(gas_pressure(el, res.lengths[:, i]))) for i, el in enumerate(res.model.elements)
-             if el.law == "gas_spring"]
+    peaks = [float(np.nanmax(p)) for p in gas_pressures(res)]
     if not peaks:
         return {}
     peak = max(peaks) / 1e5

@@ -248,9 +248,9 @@ def _column_by_run(impacts: pa.Table | None, column: str) -> dict[int, list[floa
     """An optional impact column's values per run, {run: [value]}, leaving out None and NaN
     (inf stays: a closed gas column's pressure); empty where the table lacks the column."""
     out: dict[int, list[float]] = {}
-    if impacts is None or column not in impacts.column_names:
+    if impacts is None or not impacts.num_rows:
         return out
-    for run, v in zip(impacts.column("run").to_pylist(), impacts.column(column).to_pylist()):
+    for run, v in zip(impacts.column("run").to_pylist(), impact_column(impacts, column, None)):
         if v is not None and not math.isnan(v):
             out.setdefault(run, []).append(v)
     return out

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from sms_mj import G
-from sms_mj.engine.body import gas_pressure, occupant_histories, rated_pressure
+from sms_mj.engine.body import gas_pressures, occupant_histories, rated_pressure
 from sms_mj.injury.conventions import peak_signal
 from sms_mj.sweep.sources import deck_source
 from sms_mj.sweep.spec import Run, SweepSpec, build_model, run_model
@@ -379,7 +379,7 @@ def _gas_peak_bar(p: np.ndarray) -> float:
 def _gas_history(res) -> np.ndarray | None:
     """The highest absolute pressure of a run's gas springs at each output sample (n,), Pa
     (NaN where a zero gas column has no finite pressure); None without a gas spring."""
-    laws = [gas_pressure(el, res.lengths[:, i]) for i, el in enumerate(res.model.elements) if el.law == "gas_spring"]
+    laws = gas_pressures(res)
     if not laws:
         return None
     with np.errstate(invalid="ignore"):
